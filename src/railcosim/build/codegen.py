@@ -1,0 +1,507 @@
+"""Code generation: flat model -> CasADi functions -> C sources of the FMU.
+
+The generated C follows ``runtime/CONTRACT.md``: ``model_data.h`` holds sizes,
+names and start values; ``model_casadi.c`` holds the CasADi functions
+``rcs_param``, ``rcs_start``, ``rcs_init``, ``rcs_ode`` and ``rcs_jac``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+from . import index1
+from .errors import StructuralError
+from .frontend import FlatModel, Scalar
+
+NEWTON_OPTIONS = {"abstol": 1e-12, "abstolStep": 1e-14, "max_iter": 60}
+SOLVER_PARAMETERS = (
+    (
+        "_solver_tol",
+        "Real",
+        0.0,
+        "relative and absolute tolerance of the internal integrator "
+        "(0: the tolerance of fmi2SetupExperiment, else 1e-6)",
+    ),
+    (
+        "_solver_method",
+        "Integer",
+        1,
+        "internal integrator: 1 = adaptive Dormand-Prince 5(4) with event location, 2 = fixed-step RK4",
+    ),
+    (
+        "_solver_h",
+        "Real",
+        0.0,
+        "fixed step of method 2; maximum internal step of method 1 (0 = no limit) [s]",
+    ),
+)
+
+
+@dataclass
+class Layout:
+    """Slots of every Real-valued quantity in the runtime vector v[]."""
+
+    states: list[Scalar]
+    algebraics: list[Scalar]
+    inputs: list[Scalar]
+    parameters: list[Scalar]  # includes the solver parameters at the end
+    calculated: list[Scalar]
+    nx: int = 0
+    nw: int = 0
+    nu: int = 0
+    np_: int = 0
+    npc: int = 0
+    integers: list[int] = field(default_factory=list)  # slots of Integer variables
+    booleans: list[int] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.nx, self.nw, self.nu = len(self.states), len(self.algebraics), len(self.inputs)
+        self.np_, self.npc = len(self.parameters), len(self.calculated)
+        for slot, s in self.param_slots():
+            if s.type == "Integer":
+                self.integers.append(slot)
+            elif s.type == "Boolean":
+                self.booleans.append(slot)
+
+    @property
+    def off_dx(self) -> int:
+        return self.nx
+
+    @property
+    def off_w(self) -> int:
+        return 2 * self.nx
+
+    @property
+    def off_u(self) -> int:
+        return self.off_w + self.nw
+
+    @property
+    def off_p(self) -> int:
+        return self.off_u + self.nu
+
+    @property
+    def off_pc(self) -> int:
+        return self.off_p + self.np_
+
+    @property
+    def nv(self) -> int:
+        return self.off_pc + self.npc
+
+    def param_slots(self):
+        for k, s in enumerate(self.parameters):
+            yield self.off_p + k, s
+        for k, s in enumerate(self.calculated):
+            yield self.off_pc + k, s
+
+    def slot_of(self, name: str) -> int:
+        for k, s in enumerate(self.states):
+            if s.name == name:
+                return k
+        for k, s in enumerate(self.algebraics):
+            if s.name == name:
+                return self.off_w + k
+        for k, s in enumerate(self.inputs):
+            if s.name == name:
+                return self.off_u + k
+        for slot, s in self.param_slots():
+            if s.name == name:
+                return slot
+        raise KeyError(name)
+
+
+@dataclass
+class Generated:
+    layout: Layout
+    functions: dict[str, ca.Function]
+    start_x: list[float | None]  # numeric start of each state (None when computed)
+    free_states: list[int]  # states solved by initial equations
+    output_deps: dict[int, list[int]]  # slot -> slots of states/inputs it depends on
+    block_sizes: list[int]
+    n_nonlinear: int
+    relations: list
+    stats: dict = field(default_factory=dict)
+
+
+def _vec(items: list) -> ca.SX:
+    return ca.vertcat(*items) if items else ca.SX(0, 1)
+
+
+def _resolve_calculated(params: list[Scalar], calc: list[Scalar], model: str) -> list[ca.SX]:
+    """Express calculated parameters in independent parameters only."""
+    p_syms = [s.sym for s in params]
+    c_syms = [s.sym for s in calc]
+    exprs = [ca.SX(s.value) for s in calc]
+    for _ in range(len(calc) + 1):
+        if not c_syms or not any(ca.depends_on(e, _vec(c_syms)) for e in exprs):
+            break
+        exprs = list(ca.substitute(exprs, c_syms, exprs))
+    else:
+        raise StructuralError(
+            f"model '{model}': calculated parameters depend on each other cyclically"
+        )
+    allowed = _vec(p_syms)
+    for s, e in zip(calc, exprs, strict=True):
+        free = (
+            [v.name() for v in ca.symvar(e) if not ca.depends_on(allowed, v)] if e.numel() else []
+        )
+        if free:
+            raise StructuralError(
+                f"model '{model}': parameter '{s.name}' is bound to an expression of "
+                f"non-parameters ({', '.join(free)}); a parameter binding may only use "
+                "parameters and constants"
+            )
+    return exprs
+
+
+def generate(fm: FlatModel) -> Generated:
+    """Build the CasADi functions of the runtime contract for ``fm``."""
+    solver_params = [
+        Scalar(
+            name=n,
+            kind="param",
+            type=t,
+            sym=ca.SX.sym(n),
+            value=float(v),
+            description=d,
+            unit="s" if n == "_solver_h" else None,
+        )
+        for n, t, v, d in SOLVER_PARAMETERS
+    ]
+    params = fm.parameters + solver_params
+    layout = Layout(fm.states, fm.algebraics, fm.inputs, params, fm.calculated)
+
+    x = _vec([s.sym for s in fm.states])
+    dx = _vec(fm.derivatives)
+    w = _vec([s.sym for s in fm.algebraics])
+    u = _vec([s.sym for s in fm.inputs])
+    p = _vec([s.sym for s in params])
+    pc = _vec([s.sym for s in fm.calculated])
+    t = fm.time
+    sw = _vec([s.sym for s in fm.switches])
+
+    unknowns = list(fm.derivatives) + [s.sym for s in fm.algebraics]
+    names = [f"der({s.name})" for s in fm.states] + [s.name for s in fm.algebraics]
+    known_names = {s.name: s.name for s in fm.states}
+    sol = index1.solve(fm.name, fm.residual, unknowns, names, fm.residual_text, known_names)
+
+    pc_exprs = _resolve_calculated(params, fm.calculated, fm.name)
+    f_param = ca.Function("rcs_param", [p], [_vec(pc_exprs)], ["p"], ["pc"])
+
+    # ---------------------------------------------------------------- ode
+    knowns = [x, u, p, pc, t, sw]
+    nl = sol.nonlinear
+    z_syms = [unknowns[j] for blk in nl for j in blk.variables]
+    ng = len(z_syms)
+    zg = ca.SX.sym("zg", ng)
+    indicator_idx = [
+        next(k for k, s in enumerate(fm.algebraics) if s.name == r.indicator) for r in fm.relations
+    ]
+    n_unk = len(unknowns)
+    if not nl:
+        ex = sol.expressions
+        dx_e, w_e = ex[: fm_nx(fm)], ex[fm_nx(fm) : n_unk]
+        g_e = _vec([w_e[i] for i in indicator_idx])
+        f_ode = ca.Function(
+            "rcs_ode",
+            [x, u, p, pc, t, sw, zg],
+            [dx_e, w_e, g_e, ca.SX(0, 1), ca.SX(1, 1)],
+            ["x", "u", "p", "pc", "t", "sw", "zg"],
+            ["dx", "w", "g", "zs", "nl_res"],
+        )
+        zchain = None
+    else:
+        f_ode, zchain = _ode_with_newton(fm, sol, knowns, z_syms, indicator_idx, n_unk)
+
+    # ---------------------------------------------------------------- jacobian d[dx;w]/d[x;u]
+    X = ca.MX.sym("x", x.shape)
+    U = ca.MX.sym("u", u.shape)
+    P, PC, T, SW, ZG = (
+        ca.MX.sym(n, e.shape) for n, e in (("p", p), ("pc", pc), ("t", t), ("sw", sw), ("zg", zg))
+    )
+    out = f_ode(X, U, P, PC, T, SW, ZG)
+    J = ca.densify(ca.jacobian(ca.vertcat(out[0], out[1]), ca.vertcat(X, U)))
+    f_jac = ca.Function(
+        "rcs_jac", [X, U, P, PC, T, SW, ZG], [J], ["x", "u", "p", "pc", "t", "sw", "zg"], ["J"]
+    )
+    if not nl:
+        f_jac = f_jac.expand()
+
+    # ---------------------------------------------------------------- start values
+    start_x = []
+    start_exprs = []
+    for s in fm.states:
+        v = s.start if s.start is not None else 0.0
+        start_exprs.append(ca.SX(v))
+        start_x.append(float(v) if isinstance(v, float) else None)
+    zg_start = []
+    for blk in nl:
+        for j in blk.variables:
+            if j >= fm_nx(fm):
+                st = fm.algebraics[j - fm_nx(fm)].start
+                zg_start.append(ca.SX(st if st is not None else 0.0))
+            else:
+                zg_start.append(ca.SX(0.0))
+    start_vec = _vec(start_exprs)
+    _check_param_only(fm, start_vec, [p, pc], "start value of a state")
+    f_start = ca.Function(
+        "rcs_start", [p, pc], [start_vec, _vec(zg_start)], ["p", "pc"], ["x_start", "zg_start"]
+    )
+
+    # ---------------------------------------------------------------- initialization
+    f_init, free_states = _initialization(fm, sol, knowns, z_syms, zchain, f_ode, zg)
+
+    # ---------------------------------------------------------------- dependencies
+    jac_sp = ca.jacobian_sparsity(ca.vertcat(out[0], out[1]), ca.vertcat(X, U)) if n_unk else None
+    deps: dict[int, list[int]] = {}
+    if jac_sp is not None:
+        rows, cols = jac_sp.get_triplet()
+        col_slot = list(range(fm_nx(fm))) + [layout.off_u + k for k in range(layout.nu)]
+        row_slot = [layout.off_dx + k for k in range(fm_nx(fm))] + [
+            layout.off_w + k for k in range(layout.nw)
+        ]
+        for r, c in zip(rows, cols, strict=True):
+            deps.setdefault(row_slot[r], []).append(col_slot[c])
+    functions = {
+        "rcs_param": f_param,
+        "rcs_start": f_start,
+        "rcs_init": f_init,
+        "rcs_ode": f_ode,
+        "rcs_jac": f_jac,
+    }
+    return Generated(
+        layout=layout,
+        functions=functions,
+        start_x=start_x,
+        free_states=free_states,
+        output_deps=deps,
+        block_sizes=sol.block_sizes,
+        n_nonlinear=len(nl),
+        relations=fm.relations,
+        stats={
+            "states": fm_nx(fm),
+            "algebraics": layout.nw,
+            "largest_block": max(sol.block_sizes, default=0),
+            "nonlinear_blocks": len(nl),
+            "nonlinear_unknowns": ng,
+            "event_indicators": len(fm.relations),
+        },
+    )
+
+
+def fm_nx(fm: FlatModel) -> int:
+    return len(fm.states)
+
+
+def _check_param_only(fm: FlatModel, expr: ca.SX, allowed: list[ca.SX], what: str) -> None:
+    allowed_v = (
+        ca.vertcat(*[a for a in allowed if a.numel()])
+        if any(a.numel() for a in allowed)
+        else ca.SX(0, 1)
+    )
+    bad = [
+        v.name() for v in ca.symvar(expr) if not (allowed_v.numel() and ca.depends_on(allowed_v, v))
+    ]
+    if bad:
+        raise StructuralError(
+            f"model '{fm.name}': a {what} depends on {', '.join(sorted(set(bad)))}; "
+            "start values may only use parameters and constants"
+        )
+
+
+def _ode_with_newton(fm, sol, knowns, z_syms, indicator_idx, n_unk):
+    """rcs_ode as an MX graph: fast_newton per nonlinear block, then the explicit part."""
+    K = (
+        ca.vertcat(*[k for k in knowns if k.numel()])
+        if any(k.numel() for k in knowns)
+        else ca.SX(0, 1)
+    )
+    mx_in = [
+        ca.MX.sym(n, k.shape) for n, k in zip(("x", "u", "p", "pc", "t", "sw"), knowns, strict=True)
+    ]
+    ng = len(z_syms)
+    ZG = ca.MX.sym("zg", ng)
+    Kmx = (
+        ca.vertcat(*[m for m in mx_in if m.numel()])
+        if any(m.numel() for m in mx_in)
+        else ca.MX(0, 1)
+    )
+    solved: list[ca.MX] = []
+    prev_syms: list[ca.SX] = []
+    residuals: list[ca.MX] = []
+    offset = 0
+    for b, blk in enumerate(sol.nonlinear):
+        zb = ca.vertcat(*[z_syms[offset + i] for i in range(len(blk.variables))])
+        par = ca.vertcat(K, *prev_syms) if prev_syms else K
+        G = ca.Function(f"nl{b}", [zb, par], [blk.residual])
+        rf = ca.rootfinder(f"nl{b}_newton", "fast_newton", G, NEWTON_OPTIONS)
+        par_mx = ca.vertcat(Kmx, *solved) if solved else Kmx
+        zb_mx = rf(ZG[offset : offset + len(blk.variables)], par_mx)
+        residuals.append(ca.norm_inf(G(zb_mx, par_mx)))
+        solved.append(zb_mx)
+        prev_syms.extend(z_syms[offset + i] for i in range(len(blk.variables)))
+        offset += len(blk.variables)
+    Z = ca.vertcat(*z_syms)
+    E = ca.Function("explicit", [K, Z], [sol.expressions])
+    ZS = ca.vertcat(*solved)
+    ex = E(Kmx, ZS)
+    nx = len(fm.states)
+    dx_e, w_e = ex[:nx], ex[nx:n_unk]
+    g_e = ca.vertcat(*[w_e[i] for i in indicator_idx]) if indicator_idx else ca.MX(0, 1)
+    nl_res = ca.mmax(ca.vertcat(*residuals))
+    f = ca.Function(
+        "rcs_ode",
+        [*mx_in, ZG],
+        [dx_e, w_e, g_e, ZS, nl_res],
+        ["x", "u", "p", "pc", "t", "sw", "zg"],
+        ["dx", "w", "g", "zs", "nl_res"],
+    )
+    zchain = ca.Function("zchain", [*mx_in, ZG], [ZS])
+    return f, zchain
+
+
+def _initialization(fm, sol, knowns, z_syms, zchain, f_ode, zg):
+    """rcs_init: solve the initial equations for the states they determine."""
+    x, u, p, pc, t, sw = knowns
+    nx = len(fm.states)
+    XS = ca.MX.sym("x_start", nx)
+    mx_rest = [
+        ca.MX.sym(n, k.shape) for n, k in zip(("u", "p", "pc", "t", "sw"), knowns[1:], strict=True)
+    ]
+    ZG = ca.MX.sym("zg", zg.shape)
+    ins = [XS, *mx_rest, ZG]
+    in_names = ["x_start", "u", "p", "pc", "t", "sw", "zg"]
+    n_ie = fm.initial_residual.numel()
+    if n_ie == 0:
+        return ca.Function("rcs_init", ins, [XS, ca.MX(0)], in_names, ["x0", "init_res"]), []
+    # substitute dx, w by their solution
+    unknowns = list(fm.derivatives) + [s.sym for s in fm.algebraics]
+    I_sub = ca.substitute(
+        [fm.initial_residual], unknowns, [sol.expressions[i] for i in range(len(unknowns))]
+    )[0]
+    free = [k for k, s in enumerate(fm.states) if not s.fixed]
+    xf = ca.vertcat(*[fm.states[k].sym for k in free]) if free else ca.SX(0, 1)
+    inc = index1.incidence(I_sub, xf) if free else [[] for _ in range(n_ie)]
+    matching = index1.match(inc, len(free)) if free else np.full(n_ie, -1)
+    if (matching < 0).any():
+        bad = [
+            fm.initial_text[i] if i < len(fm.initial_text) else f"initial equation {i + 1}"
+            for i, m in enumerate(matching)
+            if m < 0
+        ]
+        raise StructuralError(
+            f"model '{fm.name}': initial equations {bad} cannot be solved: they determine no "
+            "state that is free (states with fixed=true keep their start value). "
+            f"Free states: {[fm.states[k].name for k in free] or 'none'}."
+        )
+    solved_states = [free[int(m)] for m in matching]
+    Zinit = ca.vertcat(*z_syms) if z_syms else ca.SX(0, 1)
+    I_fn = ca.Function("init_residual", [x, u, p, pc, t, sw, Zinit], [I_sub])
+    XU = ca.MX.sym("xu", len(solved_states))
+    sel = np.zeros((nx, len(solved_states)))
+    for c, k in enumerate(solved_states):
+        sel[k, c] = 1.0
+    keep = np.ones(nx)
+    keep[solved_states] = 0.0
+    par = ca.vertcat(XS, *[m for m in mx_rest if m.numel()], ZG)
+    x_full = XS * ca.DM(keep) + ca.mtimes(ca.DM(sel), XU)
+    zval = zchain(x_full, *mx_rest, ZG) if zchain is not None else ca.MX(0, 1)
+    H = ca.Function("init_h", [XU, par], [I_fn(x_full, *mx_rest, zval)])
+    rf = ca.rootfinder("init_newton", "fast_newton", H, NEWTON_OPTIONS)
+    xu0 = ca.mtimes(ca.DM(sel).T, XS)
+    xu = rf(xu0, par)
+    x0 = XS * ca.DM(keep) + ca.mtimes(ca.DM(sel), xu)
+    res = ca.norm_inf(H(xu, par))
+    f = ca.Function("rcs_init", ins, [x0, res], in_names, ["x0", "init_res"])
+    return f, solved_states
+
+
+# --------------------------------------------------------------------------- C sources
+
+
+def _c_string(s: str) -> str:
+    return json.dumps(s)
+
+
+def _c_double(v: float) -> str:
+    if math.isnan(v):
+        return "NAN"
+    if math.isinf(v):
+        return "INFINITY" if v > 0 else "-INFINITY"
+    return repr(float(v))
+
+
+def _c_array(ctype: str, name: str, values: list[str]) -> str:
+    body = ", ".join(values) if values else "0"
+    return f"static const {ctype} {name}[{max(len(values), 1)}] = {{{body}}};"
+
+
+def write_sources(
+    gen: Generated, fm: FlatModel, model_identifier: str, guid: str, out: Path
+) -> list[str]:
+    """Write model_data.h, model_casadi.c and <id>.c into ``out``; return the file names."""
+    L = gen.layout
+    out.mkdir(parents=True, exist_ok=True)
+    cg = ca.CodeGenerator("model_casadi.c", {"with_header": False, "with_export": False})
+    for f in gen.functions.values():
+        cg.add(f)
+    cg.generate(str(out) + "/")
+    names = [""] * L.nv
+    for k, s in enumerate(L.states):
+        names[k] = s.name
+        names[L.off_dx + k] = f"der({s.name})"
+    for k, s in enumerate(L.algebraics):
+        names[L.off_w + k] = s.name
+    for k, s in enumerate(L.inputs):
+        names[L.off_u + k] = s.name
+    for slot, s in L.param_slots():
+        names[slot] = s.name
+    u_start = [s.start if isinstance(s.start, float) else 0.0 for s in L.inputs]
+    p_start = [float(s.value) for s in L.parameters]
+    lines = [
+        f"/* Generated by railcosim.build for model {fm.name}. Do not edit. */",
+        "#ifndef RCS_MODEL_DATA_H",
+        "#define RCS_MODEL_DATA_H",
+        f"#define RCS_MODEL_IDENTIFIER {_c_string(model_identifier)}",
+        f"#define RCS_GUID {_c_string(guid)}",
+        f"#define RCS_NX {L.nx}",
+        f"#define RCS_NW {L.nw}",
+        f"#define RCS_NU {L.nu}",
+        f"#define RCS_NP {L.np_}",
+        f"#define RCS_NPC {L.npc}",
+        f"#define RCS_NZ {len(gen.relations)}",
+        f"#define RCS_NG {sum(1 for _ in range(gen.stats['nonlinear_unknowns']))}",
+        f"#define RCS_NV {L.nv}",
+        "#define RCS_OFF_X 0",
+        "#define RCS_OFF_DX (RCS_NX)",
+        "#define RCS_OFF_W (2*RCS_NX)",
+        "#define RCS_OFF_U (RCS_OFF_W + RCS_NW)",
+        "#define RCS_OFF_P (RCS_OFF_U + RCS_NU)",
+        "#define RCS_OFF_PC (RCS_OFF_P + RCS_NP)",
+        f"#define RCS_NINT {len(L.integers)}",
+        f"#define RCS_NBOOL {len(L.booleans)}",
+        f"#define RCS_SLOT_SOLVER_TOL {L.slot_of('_solver_tol')}",
+        f"#define RCS_SLOT_SOLVER_METHOD {L.slot_of('_solver_method')}",
+        f"#define RCS_SLOT_SOLVER_H {L.slot_of('_solver_h')}",
+        _c_array("int", "rcs_int_slot", [str(s) for s in L.integers]),
+        _c_array("int", "rcs_bool_slot", [str(s) for s in L.booleans]),
+        _c_array("char* const", "rcs_real_name", [_c_string(n) for n in names]),
+        _c_array("double", "rcs_u_start", [_c_double(v) for v in u_start]),
+        _c_array("double", "rcs_p_start", [_c_double(v) for v in p_start]),
+        _c_array("int", "rcs_zc_kind", [str(r.kind) for r in gen.relations]),
+        _c_array("char* const", "rcs_zc_text", [_c_string(r.text) for r in gen.relations]),
+        "#endif",
+        "",
+    ]
+    (out / "model_data.h").write_text("\n".join(lines))
+    unit = (
+        f"/* FMI 2.0 CS FMU '{model_identifier}': generated data + CasADi code + runtime. */\n"
+        '#include "model_data.h"\n#include "model_casadi.c"\n#include "rcs_runtime.c"\n'
+    )
+    (out / f"{model_identifier}.c").write_text(unit)
+    return [f"{model_identifier}.c", "model_data.h", "model_casadi.c", "rcs_runtime.c"]

@@ -1,0 +1,183 @@
+"""Build an FMI 2.0 Co-Simulation FMU from Modelica sources (embedded compiler).
+
+``build_fmu`` runs front end -> index-1 transformation -> code generation ->
+gcc -> zip, with a cache keyed by a hash of the sources, the toolchain
+versions and the options. The FMU contains ``binaries/linux64/<id>.so``,
+``sources/`` (everything needed to rebuild it on another platform) and
+``sources/buildDescription.xml``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import platform
+import shutil
+import subprocess
+import tempfile
+import time
+import uuid
+import zipfile
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+from typing import Literal
+
+import fmpy
+
+from . import codegen, frontend
+from .errors import ToolchainError
+from .model_description import write_model_description
+
+RUNTIME_DIR = Path(__file__).parent / "runtime"
+FMI_HEADERS = Path(fmpy.__file__).parent / "c-code"
+HEADER_FILES = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
+CFLAGS = ["-std=c99", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-fno-math-errno"]
+Optimize = Literal["O1", "O2", "O3"]
+
+
+@dataclass
+class BuildResult:
+    """What a build produced and what it cost."""
+
+    model: str
+    fmu: Path
+    cached: bool
+    seconds: float
+    stats: dict = field(default_factory=dict)
+
+
+def cache_dir() -> Path:
+    """Build cache location: $RAILCOSIM_CACHE, else ~/.cache/railcosim/fmus."""
+    env = os.environ.get("RAILCOSIM_CACHE")
+    return Path(env) if env else Path.home() / ".cache" / "railcosim" / "fmus"
+
+
+def _toolchain_versions() -> dict[str, str]:
+    versions = {}
+    for pkg in ("pymoca", "casadi", "fmpy", "railcosim"):
+        try:
+            versions[pkg] = metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            versions[pkg] = "unknown"
+    versions["gcc"] = _gcc_version()
+    return versions
+
+
+def _gcc_version() -> str:
+    gcc = shutil.which("gcc")
+    if gcc is None:
+        return "missing"
+    out = subprocess.run([gcc, "-dumpfullversion"], capture_output=True, text=True, check=False)
+    return out.stdout.strip() or "unknown"
+
+
+def model_identifier(model_name: str) -> str:
+    """FMI modelIdentifier: the last part of the class name (must be a C identifier)."""
+    return model_name.split(".")[-1]
+
+
+def cache_key(model_name: str, sources: list[Path], options: dict) -> str:
+    """Hash of model name, every source file, runtime sources, toolchain versions and options."""
+    h = hashlib.sha256()
+    h.update(model_name.encode())
+    for file in frontend.wa.source_files(sources):
+        h.update(str(file.name).encode())
+        h.update(file.read_bytes())
+    for file in sorted(RUNTIME_DIR.glob("*.c")) + sorted(Path(__file__).parent.glob("*.py")):
+        h.update(file.read_bytes())
+    h.update(json.dumps(_toolchain_versions(), sort_keys=True).encode())
+    h.update(json.dumps(options, sort_keys=True).encode())
+    return h.hexdigest()
+
+
+def _compile(src_dir: Path, identifier: str, out_so: Path, optimize: str) -> None:
+    gcc = shutil.which("gcc")
+    if gcc is None:
+        raise ToolchainError("gcc was not found on PATH; the embedded compiler needs a C compiler")
+    flags = [f if f != "-O2" else f"-{optimize}" for f in CFLAGS]
+    cmd = [gcc, *flags, f"-I{src_dir}", "-o", str(out_so), str(src_dir / f"{identifier}.c"), "-lm"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    if proc.returncode != 0:
+        raise ToolchainError(
+            f"gcc failed building {identifier}.so (exit {proc.returncode}):\n{' '.join(cmd)}\n"
+            f"{proc.stderr[-4000:]}"
+        )
+
+
+def _build_description(identifier: str, files: list[str]) -> str:
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        '<fmiBuildDescription fmiVersion="3.0">',
+        f'  <BuildConfiguration modelIdentifier="{identifier}" description="compile the single '
+        f'translation unit {identifier}.c (it includes the others); link with -lm">',
+        f'    <SourceFileSet language="C99" compilerOptions="{" ".join(CFLAGS[:2])}">',
+        f'      <SourceFile name="{identifier}.c"/>',
+        "    </SourceFileSet>",
+        '    <Library name="m"/>',
+        "  </BuildConfiguration>",
+        "</fmiBuildDescription>",
+        "",
+    ]
+    del files
+    return "\n".join(lines)
+
+
+def build_fmu(
+    model_name: str,
+    sources: list[Path],
+    out_dir: Path,
+    *,
+    optimize: Optimize = "O2",
+    use_cache: bool = True,
+) -> BuildResult:
+    """Compile ``model_name`` from the Modelica files under ``sources`` into ``out_dir``.
+
+    Returns a :class:`BuildResult`; raises a :class:`~railcosim.build.errors.BuildError`
+    subclass naming the file, model, variables or equations when something is wrong.
+    """
+    t0 = time.perf_counter()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    identifier = model_identifier(model_name)
+    target = out_dir / f"{identifier}.fmu"
+    options = {"optimize": optimize}
+    key = cache_key(model_name, sources, options)
+    cached = cache_dir() / key[:2] / key / f"{identifier}.fmu"
+    stats_file = cached.with_suffix(".json")
+    if use_cache and cached.exists():
+        shutil.copyfile(cached, target)
+        stats = json.loads(stats_file.read_text()) if stats_file.exists() else {}
+        return BuildResult(model_name, target, True, time.perf_counter() - t0, stats)
+
+    fm = frontend.build_flat_model(sources, model_name)
+    gen = codegen.generate(fm)
+    guid = "{" + str(uuid.UUID(key[:32])) + "}"
+    versions = _toolchain_versions()
+    with tempfile.TemporaryDirectory(prefix="railcosim-build-") as tmp:
+        root = Path(tmp)
+        src = root / "sources"
+        files = codegen.write_sources(gen, fm, identifier, guid, src)
+        shutil.copyfile(RUNTIME_DIR / "rcs_runtime.c", src / "rcs_runtime.c")
+        for header in HEADER_FILES:
+            shutil.copyfile(FMI_HEADERS / header, src / header)
+        (src / "buildDescription.xml").write_text(_build_description(identifier, files))
+        binaries = root / "binaries" / "linux64"
+        binaries.mkdir(parents=True)
+        _compile(src, identifier, binaries / f"{identifier}.so", optimize)
+        tool = "railcosim embedded compiler " + " ".join(f"{k}={v}" for k, v in versions.items())
+        (root / "modelDescription.xml").write_bytes(
+            write_model_description(gen, fm, identifier, guid, files, tool)
+        )
+        tmp_fmu = root / f"{identifier}.fmu"
+        with zipfile.ZipFile(tmp_fmu, "w", zipfile.ZIP_DEFLATED) as zf:
+            for path in sorted(root.rglob("*")):
+                if path.is_file() and path != tmp_fmu:
+                    zf.write(path, path.relative_to(root).as_posix())
+        shutil.copyfile(tmp_fmu, target)
+        stats = dict(gen.stats, platform=platform.machine(), build_seconds=time.perf_counter() - t0)
+        if use_cache:
+            cached.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(tmp_fmu, cached)
+            stats_file.write_text(json.dumps(stats))
+    return BuildResult(model_name, target, False, time.perf_counter() - t0, stats)

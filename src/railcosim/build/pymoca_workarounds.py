@@ -1,0 +1,406 @@
+"""Every workaround for a pymoca 0.12 defect, in one place.
+
+Each workaround has a test in ``tests/build/test_pymoca_workarounds.py`` that
+shows the defect on plain pymoca and the fix (or clear rejection) here.
+
+1. **Function names with dots** -- pymoca names the CasADi function of a
+   Modelica function after its full class name (``Pkg.f``), which CasADi
+   rejects. :func:`sanitize_function_names` renames the flat function classes.
+2. **Reductions** ``sum(expr for i in a:b)`` -- pymoca's parser silently drops
+   the ``for`` iterator (the expression then refers to an undefined ``i``).
+   :class:`ReductionCapturingListener` keeps it, and
+   :func:`rewrite_reductions` turns each reduction into a temporary array
+   variable filled by a for-equation: ``_sum3[i - a + 1] = expr`` and
+   ``sum(_sum3)``, which pymoca handles.
+3. **Modifier scope** -- pymoca resolves names in the right-hand side of a
+   modification in the scope of the *modified* component instead of the
+   enclosing class, so ``C c(p = p)`` binds ``c.p`` to itself and
+   ``C c(q = 2*p)`` uses ``c.p``. Silently wrong; :func:`check_modifier_scope`
+   rejects every such modification with an error naming the component.
+"""
+
+from __future__ import annotations
+
+import copy
+import re
+from collections.abc import Iterator
+from pathlib import Path
+
+import antlr4
+from pymoca import ast
+from pymoca.generated.ModelicaLexer import ModelicaLexer
+from pymoca.generated.ModelicaParser import ModelicaParser
+from pymoca.parser import ASTListener, ModelicaParserErrorListener, file_to_tree
+from pymoca.parser import ModelicaSyntaxError as _PymocaSyntaxError
+
+from .errors import ModelicaSyntaxError, UnsupportedModelicaError
+
+# --------------------------------------------------------------------------- parsing
+
+
+class _Reduction(ast.Node):
+    """Parse-time marker for ``fn(body for i in range)``; removed by rewrite_reductions."""
+
+    def __init__(self, **kwargs) -> None:
+        self.body: ast.Node | None = None
+        self.indices: list[ast.ForIndex] = []
+        super().__init__(**kwargs)
+
+
+class ReductionCapturingListener(ASTListener):
+    """pymoca's AST listener, but keeping the iterators of reduction expressions."""
+
+    def _function_call_operands(self, func_call_args_ctx):  # noqa: D401 - pymoca hook
+        operands = super()._function_call_operands(func_call_args_ctx)
+        args = func_call_args_ctx.function_arguments()
+        if args is None:
+            return operands
+        for_indices = args.for_indices()
+        if not for_indices:
+            return operands
+        indices = [index for fi in for_indices for index in self.ast[fi]]
+        return [_Reduction(body=operands[0], indices=indices)]
+
+
+def parse_modelica(text: str, file: str) -> ast.Tree:
+    """Parse one Modelica file into a pymoca tree; syntax errors name file and line."""
+    lexer = ModelicaLexer(antlr4.InputStream(text))
+    parser = ModelicaParser(antlr4.CommonTokenStream(lexer))
+    error_listener = ModelicaParserErrorListener()
+    lexer.removeErrorListeners()
+    lexer.addErrorListener(error_listener)
+    parser.removeErrorListeners()
+    parser.addErrorListener(error_listener)
+    try:
+        parse_tree = parser.stored_definition()
+    except _PymocaSyntaxError as exc:
+        raise ModelicaSyntaxError(
+            file, exc.lineno or 0, exc.offset or 0, exc.msg, exc.text or ""
+        ) from None
+    listener = ReductionCapturingListener()
+    antlr4.ParseTreeWalker().walk(listener, parse_tree)
+    return file_to_tree(listener.file_node)
+
+
+# --------------------------------------------------------------------------- tree helpers
+
+
+def iter_classes(node: ast.Class) -> Iterator[ast.Class]:
+    """All classes below ``node`` (depth first), not including ``node`` itself."""
+    for cls in node.classes.values():
+        yield cls
+        yield from iter_classes(cls)
+
+
+def _children(node: object) -> Iterator[object]:
+    if isinstance(node, list):
+        yield from node
+    elif isinstance(node, ast.Node):
+        for key, value in node.__dict__.items():
+            if key in ("parent", "_connector_type") or key.startswith("__"):
+                continue
+            if isinstance(value, (ast.Node, list)):
+                yield value
+
+
+def walk(node: object) -> Iterator[object]:
+    """Pre-order walk over pymoca AST nodes and lists (parents are not followed)."""
+    stack = [node]
+    while stack:
+        item = stack.pop()
+        yield item
+        if isinstance(item, ast.Class):
+            # Only the equation-like content; nested classes are visited separately.
+            for name in ("equations", "initial_equations", "statements", "initial_statements"):
+                stack.append(getattr(item, name, []))
+            stack.extend(item.symbols.values())
+            continue
+        stack.extend(reversed(list(_children(item))))
+
+
+def _cref_head_names(expr: object) -> set[str]:
+    names = set()
+    for node in walk(expr):
+        if isinstance(node, ast.ComponentRef) and node.name:
+            names.add(node.name)
+    return names
+
+
+# --------------------------------------------------------------------------- 1. function names
+
+_FN_SAFE = re.compile(r"[^A-Za-z0-9]+")
+
+
+def sanitize_function_names(flat_tree: ast.Tree) -> None:
+    """Give each flat function class a CasADi-valid name (letters, digits, single '_').
+
+    The dictionary keys (used by pymoca to look functions up) stay as they are;
+    only ``Class.name`` (used as the CasADi function name) changes.
+    """
+    for key, cls in flat_tree.classes.items():
+        if cls.type == "function":
+            cls.name = "fn_" + _FN_SAFE.sub("_", key).strip("_")
+
+
+# --------------------------------------------------------------------------- 2. reductions
+
+
+def _substitute_index(node: object, name: str, replacement: ast.Node) -> object:
+    """Deep copy of ``node`` with ComponentRef ``name`` (no child) replaced."""
+    if isinstance(node, ast.ComponentRef) and node.name == name and not node.child:
+        if node.indices != [[None]]:
+            raise UnsupportedModelicaError(f"for-index '{name}' cannot be subscripted")
+        return copy.deepcopy(replacement)
+    if isinstance(node, list):
+        return [_substitute_index(x, name, replacement) for x in node]
+    if isinstance(node, ast.Node):
+        new = copy.copy(node)
+        for key, value in node.__dict__.items():
+            if key == "parent":
+                continue
+            if isinstance(value, (ast.Node, list)):
+                setattr(new, key, _substitute_index(value, name, replacement))
+        return new
+    return node
+
+
+def _replace_reductions(node: object, make_temp) -> object:
+    """Return ``node`` with every ``sum(_Reduction)`` replaced by ``sum(temp)``."""
+    if (
+        isinstance(node, ast.Expression)
+        and len(node.operands) == 1
+        and isinstance(node.operands[0], _Reduction)
+    ):
+        op = node.operator.name if isinstance(node.operator, ast.ComponentRef) else node.operator
+        if op != "sum":
+            raise UnsupportedModelicaError(
+                f"reduction '{op}(... for ...)' is not supported by the embedded compiler; "
+                "only sum(... for i in a:b) is (write the loop as a for-equation)"
+            )
+        red = node.operands[0]
+        body = _replace_reductions(red.body, make_temp)
+        return ast.Expression(operator=node.operator, operands=[make_temp(body, red.indices)])
+    if isinstance(node, _Reduction):
+        raise UnsupportedModelicaError(
+            "an iterator expression '(... for ...)' is only supported as the argument of sum()"
+        )
+    if isinstance(node, list):
+        return [_replace_reductions(x, make_temp) for x in node]
+    if isinstance(node, ast.Node) and not isinstance(node, ast.Class):
+        for key, value in list(node.__dict__.items()):
+            if key == "parent":
+                continue
+            if isinstance(value, (ast.Node, list)):
+                setattr(node, key, _replace_reductions(value, make_temp))
+    return node
+
+
+def _contains_reduction(node: object) -> bool:
+    return any(isinstance(n, _Reduction) for n in walk(node))
+
+
+def rewrite_reductions(tree: ast.Tree, file_of: dict[int, str] | None = None) -> int:
+    """Rewrite ``sum(expr for i in a:b)`` into a temporary array and a for-equation.
+
+    Returns the number of reductions rewritten. Reductions in algorithms,
+    bindings or nested for-equations are rejected with an error naming the class.
+    """
+    counter = 0
+    for cls in iter_classes(tree):
+        where = f"class '{cls.full_name}'"
+        for sym in cls.symbols.values():
+            if _contains_reduction([sym.value, sym.start, sym.dimensions]):
+                raise UnsupportedModelicaError(
+                    f"{where}, declaration '{sym.name}': sum(... for ...) in a binding is not "
+                    "supported by the embedded compiler; move it into an equation"
+                )
+        for section in ("statements", "initial_statements"):
+            if _contains_reduction(getattr(cls, section, [])):
+                raise UnsupportedModelicaError(
+                    f"{where}: sum(... for ...) inside an algorithm is not supported by the "
+                    "embedded compiler; accumulate with a for-loop statement instead"
+                )
+        for section in ("equations", "initial_equations"):
+            equations = getattr(cls, section)
+            new_equations = []
+            for eq in equations:
+                if not _contains_reduction(eq):
+                    new_equations.append(eq)
+                    continue
+                if isinstance(eq, ast.ForEquation):
+                    raise UnsupportedModelicaError(
+                        f"{where}: sum(... for ...) inside a for-equation is not supported by "
+                        "the embedded compiler; use a second for-equation"
+                    )
+                extra: list[ast.Node] = []
+
+                def make_temp(body, indices, _extra=extra, _cls=cls):
+                    nonlocal counter
+                    if len(indices) != 1:
+                        raise UnsupportedModelicaError(
+                            f"class '{_cls.full_name}': sum() over several iterators is not "
+                            "supported; nest two sums"
+                        )
+                    index = indices[0]
+                    rng = index.expression
+                    if not isinstance(rng, ast.Slice):
+                        raise UnsupportedModelicaError(
+                            f"class '{_cls.full_name}': sum(... for {index.name} in ...) needs "
+                            "a range a:b"
+                        )
+                    counter += 1
+                    name = f"_sum{counter}"
+                    start, stop = rng.start, rng.stop
+                    one = ast.Primary(value=1)
+                    if isinstance(start, ast.Primary) and start.value == 1:
+                        size, position = copy.deepcopy(stop), None
+                    else:
+                        size = ast.Expression(
+                            operator="+",
+                            operands=[
+                                ast.Expression(operator="-", operands=[stop, start]),
+                                one,
+                            ],
+                        )
+                        position = ast.Expression(
+                            operator="+",
+                            operands=[
+                                ast.Expression(
+                                    operator="-",
+                                    operands=[ast.ComponentRef(name=index.name), start],
+                                ),
+                                one,
+                            ],
+                        )
+                    symbol = ast.Symbol(
+                        name=name,
+                        type=ast.ComponentRef(name="Real"),
+                        dimensions=[[size]],
+                        comment="temporary of a sum() reduction (embedded compiler)",
+                        visibility=ast.Visibility.PROTECTED,
+                    )
+                    symbol.order = len(_cls.symbols)
+                    symbol.parent = _cls
+                    _cls.symbols[name] = symbol
+                    subscript = (
+                        position if position is not None else ast.ComponentRef(name=index.name)
+                    )
+                    _extra.append(
+                        ast.ForEquation(
+                            indices=[copy.deepcopy(index)],
+                            equations=[
+                                ast.Equation(
+                                    left=ast.ComponentRef(name=name, indices=[[subscript]]),
+                                    right=body,
+                                )
+                            ],
+                        )
+                    )
+                    return ast.ComponentRef(name=name)
+
+                new_equations.append(_replace_reductions(eq, make_temp))
+                new_equations.extend(extra)
+            setattr(cls, section, new_equations)
+    return counter
+
+
+# --------------------------------------------------------------------------- 3. modifier scope
+
+
+def _class_element_names(cls: ast.Class, tree: ast.Tree, seen: set[int] | None = None) -> set[str]:
+    """Names of the elements (symbols) of ``cls`` including inherited ones (best effort)."""
+    seen = seen or set()
+    if id(cls) in seen:
+        return set()
+    seen.add(id(cls))
+    names = set(cls.symbols)
+    for ext in cls.extends:
+        base = _lookup_class(ext.component, cls, tree)
+        if base is not None:
+            names |= _class_element_names(base, tree, seen)
+    return names
+
+
+def _lookup_class(ref: ast.ComponentRef, scope: ast.Class, tree: ast.Tree) -> ast.Class | None:
+    """Resolve a class reference the way Modelica does for simple cases (enclosing scopes)."""
+    parts = [ref.name]
+    child = ref
+    while child.child:
+        child = child.child[0]
+        parts.append(child.name)
+    node: ast.Class | None = scope
+    while node is not None:
+        found = node.classes.get(parts[0]) if hasattr(node, "classes") else None
+        if found is None and node is tree:
+            found = tree.classes.get(parts[0])
+        if found is not None:
+            for part in parts[1:]:
+                found = found.classes.get(part)
+                if found is None:
+                    return None
+            return found
+        node = node.parent if isinstance(node.parent, ast.Class) else None
+    return None
+
+
+def _modification_arguments(mod: ast.ClassModification | None, path: str) -> Iterator:
+    if mod is None:
+        return
+    for arg in mod.arguments:
+        value = arg.value
+        if not isinstance(value, ast.ElementModification):
+            continue
+        target = value.component
+        target_name = target.name if isinstance(target, ast.ComponentRef) else str(target)
+        full = f"{path}{target_name}"
+        for sub in value.modifications:
+            if isinstance(sub, ast.ClassModification):
+                yield from _modification_arguments(sub, full + ".")
+            else:
+                yield full, sub
+
+
+def check_modifier_scope(tree: ast.Tree, file_of: dict[str, str] | None = None) -> None:
+    """Reject modifications whose right-hand side names an element of the modified class.
+
+    pymoca 0.12 resolves such a name inside the modified component (``c(p = p)``
+    becomes ``c.p = c.p``), which is silently wrong; the Modelica rule is lookup
+    in the enclosing class. Raises UnsupportedModelicaError naming the component.
+    """
+    for cls in iter_classes(tree):
+        if cls.type == "function":
+            continue
+        for sym in cls.symbols.values():
+            mod = sym.class_modification
+            if mod is None or not mod.arguments:
+                continue
+            component_class = _lookup_class(sym.type, cls, tree)
+            if component_class is None:
+                continue  # builtin type (Real(start = ...)): attributes, no scope issue
+            inner_names = _class_element_names(component_class, tree)
+            for target, value in _modification_arguments(mod, ""):
+                clash = sorted(_cref_head_names(value) & inner_names)
+                if clash:
+                    file = (file_of or {}).get(cls.full_name.split(".")[0], "")
+                    where = f"{file}: " if file else ""
+                    raise UnsupportedModelicaError(
+                        f"{where}class '{cls.full_name}', component '{sym.name}': modifier "
+                        f"'{target} = ...' refers to '{clash[0]}', which is also an element of "
+                        f"'{component_class.full_name}'. pymoca 0.12 would resolve it inside "
+                        f"'{sym.name}' (binding {sym.name}.{target} to {sym.name}.{clash[0]}) "
+                        "instead of in the enclosing class. Rename the enclosing element "
+                        f"(e.g. '{clash[0]}_') or pass the value through a record."
+                    )
+
+
+def source_files(paths: list[Path]) -> list[Path]:
+    """The .mo files below each path (a file or a directory), package.mo first."""
+    files: list[Path] = []
+    for path in paths:
+        if path.is_dir():
+            files.extend(
+                sorted(path.rglob("*.mo"), key=lambda p: (p.parent, p.name != "package.mo", p.name))
+            )
+        else:
+            files.append(path)
+    return files

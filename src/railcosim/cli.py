@@ -1,0 +1,87 @@
+"""Command line: ``railcosim build`` and ``railcosim inspect``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .build import BuildError, build_fmu, build_fmu_omc, exported_models, omc_available
+from .build.omc import NOT_INSTALLED
+from .build.project import find_project_root
+
+
+def _cmd_build(args: argparse.Namespace) -> int:
+    if args.modelica is not None:
+        modelica = Path(args.modelica)
+        root = modelica.parent
+    else:
+        root = find_project_root()
+        modelica = root / "modelica"
+    out = Path(args.out) if args.out else root / "fmus"
+    models = args.models or exported_models(modelica)
+    if args.compiler == "omc" and not omc_available():
+        print(f"railcosim build: {NOT_INSTALLED}", file=sys.stderr)
+        return 2
+    print(f"{'model':<40} {'states':>6} {'seconds':>8}  fmu")
+    for name in models:
+        if args.compiler == "omc":
+            result = build_fmu_omc(name, [modelica], out)
+        else:
+            result = build_fmu(name, [modelica], out, use_cache=not args.no_cache)
+        states = result.stats.get("states", "")
+        note = " (cached)" if result.cached else ""
+        print(f"{name:<40} {states!s:>6} {result.seconds:8.2f}  {result.fmu}{note}")
+    return 0
+
+
+def _cmd_inspect(args: argparse.Namespace) -> int:
+    from .inspect_fmu import describe_fmu
+
+    for fmu in args.fmu:
+        print(describe_fmu(Path(fmu)))
+    return 0
+
+
+def make_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="railcosim",
+        description="Co-simulation of rail vehicles with wheelset active steering.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True)
+    b = sub.add_parser("build", help="compile Modelica models into FMI 2.0 CS FMUs (fmus/)")
+    b.add_argument(
+        "models",
+        nargs="*",
+        metavar="MODEL",
+        help="fully qualified class names (default: those in modelica/exports.txt)",
+    )
+    b.add_argument(
+        "--compiler",
+        choices=("embedded", "omc"),
+        default="embedded",
+        help="embedded (pymoca+CasADi+gcc, default) or omc (OpenModelica)",
+    )
+    b.add_argument(
+        "--modelica", metavar="DIR", help="Modelica source directory (default: ./modelica)"
+    )
+    b.add_argument("--out", metavar="DIR", help="output directory (default: ./fmus)")
+    b.add_argument("--no-cache", action="store_true", help="rebuild even if a cached FMU exists")
+    b.set_defaults(func=_cmd_build)
+    i = sub.add_parser("inspect", help="print an FMU's variables and capabilities")
+    i.add_argument("fmu", nargs="+", help="path of an .fmu file")
+    i.set_defaults(func=_cmd_inspect)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = make_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (BuildError, FileNotFoundError) as exc:
+        print(f"railcosim {args.command}: error: {exc}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
