@@ -203,4 +203,11 @@ package CompilerTests "Small standard-Modelica models that exercise the embedded
     der(w2) = tau;
     phi1 = phi2;
   end Index2;
+  model NaNTrap "Output becomes NaN when the state turns negative (t > 0.5)"
+    Real x(start = 0.5, fixed = true);
+    output Real root_x "square root of x: NaN for t > 0.5";
+  equation
+    der(x) = -1;
+    root_x = sqrt(x);
+  end NaNTrap;
 end CompilerTests;
