@@ -143,3 +143,33 @@ def test_source_files_lists_package_first(tmp_path: Path):
         (tmp_path / "Lib" / name).write_text("")
     files = wa.source_files([tmp_path])
     assert [f.name for f in files] == ["package.mo", "A.mo", "Z.mo"]
+
+
+DERIVED_INPUT = """
+package D
+  type Torque = Real(unit = "N.m");
+  model M
+    input Torque tau(start = 2);
+    output Torque y;
+    Real x(start = 0, fixed = true);
+  equation
+    der(x) = tau;
+    y = 3*x;
+  end M;
+end D;
+"""
+
+
+def test_plain_pymoca_drops_input_prefix_of_derived_type():
+    tree = pymoca_parser.parse(DERIVED_INPUT)
+    flat = flatten(tree, ast.ComponentRef.from_string("D.M"))
+    assert "input" not in flat.classes["D.M"].symbols["tau"].prefixes
+
+
+def test_causality_of_derived_types_is_restored(tmp_path):
+    src = tmp_path / "D.mo"
+    src.write_text(DERIVED_INPUT)
+    fm = build_flat_model([src], "D.M")
+    assert [s.name for s in fm.inputs] == ["tau"]
+    assert fm.inputs[0].start == 2.0 and fm.inputs[0].unit == "N.m"
+    assert [s.name for s in fm.algebraics if s.output] == ["y"]

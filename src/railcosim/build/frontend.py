@@ -271,9 +271,20 @@ class _RelationExtractor:
 # --------------------------------------------------------------------------- flattening
 
 
-def flatten_model(tree: ast.Tree, model_name: str) -> tuple[ast.Tree, ast.Class, list[Relation]]:
+def flatten_model(
+    tree: ast.Tree, model_name: str
+) -> tuple[ast.Tree, ast.Class, list[Relation], dict[str, float]]:
     wa.check_modifier_scope(tree)
     wa.rewrite_reductions(tree)
+    causality = wa.top_level_causality(tree, model_name)
+    original = wa._find_class(tree, model_name)
+    if original is None:
+        raise BuildError(
+            f"model '{model_name}' not found in the Modelica sources "
+            "(expected a fully qualified class name, e.g. RailCoSim.Examples.DrivenShaft)"
+        )
+    experiment = _experiment(original)
+    description = original.comment or ""
     try:
         flat_tree = flatten(tree, ast.ComponentRef.from_string(model_name))
     except BuildError:
@@ -282,6 +293,7 @@ def flatten_model(tree: ast.Tree, model_name: str) -> tuple[ast.Tree, ast.Class,
         raise BuildError(f"model '{model_name}': flattening failed: {exc}") from exc
     wa.sanitize_function_names(flat_tree)
     flat = flat_tree.classes[model_name]
+    wa.restore_causality(flat, causality)
     where = f"model '{model_name}'"
     flat.equations = _unroll(flat.equations, flat, where)
     flat.initial_equations = _unroll(flat.initial_equations, flat, where)
@@ -305,7 +317,8 @@ def flatten_model(tree: ast.Tree, model_name: str) -> tuple[ast.Tree, ast.Class,
                 f"{where}: operator '{item.operator}' (discrete-time) is not supported by the "
                 "embedded compiler (continuous models only)"
             )
-    return flat_tree, flat, extractor.relations
+    flat.comment = description
+    return flat_tree, flat, extractor.relations, experiment
 
 
 # --------------------------------------------------------------------------- scalarisation
@@ -344,7 +357,7 @@ def _ndims(sym: ast.Symbol | None) -> int:
 def build_flat_model(paths: list[Path], model_name: str) -> FlatModel:
     """Parse, flatten and scalarise ``model_name`` from the Modelica files under ``paths``."""
     tree, files = load_tree(paths)
-    flat_tree, flat, relations = flatten_model(tree, model_name)
+    flat_tree, flat, relations, experiment = flatten_model(tree, model_name)
     for eq in wa.walk(flat.equations):
         if isinstance(eq, ast.WhenEquation):
             raise UnsupportedModelicaError(
@@ -359,7 +372,9 @@ def build_flat_model(paths: list[Path], model_name: str) -> FlatModel:
     except Exception as exc:
         raise BuildError(f"model '{model_name}': symbolic translation failed: {exc!r}") from exc
     model = gen.model
-    return _scalarise(model, flat, relations, model_name, files)
+    fm = _scalarise(model, flat, relations, model_name, files)
+    fm.experiment = experiment
+    return fm
 
 
 def _scalarise(
@@ -496,7 +511,6 @@ def _scalarise(
         if s.type == "Boolean":
             s.value = float(bool(s.value))
 
-    exp = _experiment(flat)
     return FlatModel(
         name=model_name,
         description=getattr(flat, "comment", "") or "",
@@ -514,7 +528,6 @@ def _scalarise(
         initial_residual=init_res,
         initial_text=init_texts,
         source_files=[str(f) for f in files],
-        experiment=exp,
     )
 
 

@@ -12,7 +12,12 @@ shows the defect on plain pymoca and the fix (or clear rejection) here.
    :func:`rewrite_reductions` turns each reduction into a temporary array
    variable filled by a for-equation: ``_sum3[i - a + 1] = expr`` and
    ``sum(_sum3)``, which pymoca handles.
-3. **Modifier scope** -- pymoca resolves names in the right-hand side of a
+3. **Causality of derived types** -- pymoca drops the ``input``/``output``
+   prefix of a top-level declaration whose type is a derived type
+   (``input SI.Torque tau``), so the input silently becomes an unknown.
+   :func:`top_level_causality` reads the prefixes before flattening and
+   :func:`restore_causality` puts them back on the flat symbols.
+4. **Modifier scope** -- pymoca resolves names in the right-hand side of a
    modification in the scope of the *modified* component instead of the
    enclosing class, so ``C c(p = p)`` binds ``c.p`` to itself and
    ``C c(q = 2*p)`` uses ``c.p``. Silently wrong; :func:`check_modifier_scope`
@@ -304,7 +309,50 @@ def rewrite_reductions(tree: ast.Tree, file_of: dict[int, str] | None = None) ->
     return counter
 
 
-# --------------------------------------------------------------------------- 3. modifier scope
+# --------------------------------------------------------------------------- 3. causality
+
+
+def _find_class(tree: ast.Tree, name: str) -> ast.Class | None:
+    node: ast.Class | None = tree
+    for part in name.split("."):
+        node = node.classes.get(part) if node is not None else None
+    return node
+
+
+def top_level_causality(tree: ast.Tree, model_name: str) -> dict[str, str]:
+    """``{name: 'input'|'output'}`` of the declarations of ``model_name`` and its bases."""
+    out: dict[str, str] = {}
+    cls = _find_class(tree, model_name)
+    pending = [cls] if cls is not None else []
+    seen: set[int] = set()
+    while pending:
+        c = pending.pop()
+        if id(c) in seen:
+            continue
+        seen.add(id(c))
+        for sym in c.symbols.values():
+            for prefix in ("input", "output"):
+                if prefix in sym.prefixes:
+                    out.setdefault(sym.name, prefix)
+        for ext in c.extends:
+            base = _lookup_class(ext.component, c, tree)
+            if base is not None:
+                pending.append(base)
+    return out
+
+
+def restore_causality(flat: ast.Class, causality: dict[str, str]) -> list[str]:
+    """Put lost input/output prefixes back on the flat symbols; returns the names fixed."""
+    fixed = []
+    for name, prefix in causality.items():
+        sym = flat.symbols.get(name)
+        if sym is not None and prefix not in sym.prefixes:
+            sym.prefixes = [*sym.prefixes, prefix]
+            fixed.append(name)
+    return fixed
+
+
+# --------------------------------------------------------------------------- 4. modifier scope
 
 
 def _class_element_names(cls: ast.Class, tree: ast.Tree, seen: set[int] | None = None) -> set[str]:

@@ -1,0 +1,3 @@
+within RailCoSim;
+package Components "Rotational mechanical components"
+end Components;

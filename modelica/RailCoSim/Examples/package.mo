@@ -1,0 +1,3 @@
+within RailCoSim;
+package Examples "Small examples, exported as FMUs"
+end Examples;

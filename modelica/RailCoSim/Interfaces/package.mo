@@ -1,0 +1,3 @@
+within RailCoSim;
+package Interfaces "Connectors"
+end Interfaces;
