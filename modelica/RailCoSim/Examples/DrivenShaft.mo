@@ -3,7 +3,7 @@ model DrivenShaft "Motor rotor -> compliant shaft -> wheelset with speed-proport
   input RailCoSim.SI.Torque tau_motor(start = 500) "motor air-gap torque";
   output RailCoSim.SI.AngularVelocity w_motor "motor speed";
   output RailCoSim.SI.AngularVelocity w_wheel "wheelset speed";
-  output RailCoSim.SI.Torque tau_shaft "shaft torque";
+  output RailCoSim.SI.Torque tau_shaft "torque transmitted by the shaft from motor to wheelset (positive when driving)";
   output RailCoSim.SI.Power P_loss "power dissipated in shaft damping and resistance";
   RailCoSim.Components.TorqueSource motor;
   RailCoSim.Components.Inertia rotor(J = 8.5);
@@ -18,7 +18,7 @@ equation
   connect(wheelset.flange_b, resistance.flange);
   w_motor = rotor.w;
   w_wheel = wheelset.w;
-  tau_shaft = shaft.tau;
+  tau_shaft = -shaft.tau;
   P_loss = shaft.lossPower + resistance.lossPower;
   annotation(
     experiment(StartTime = 0, StopTime = 10, Tolerance = 1e-8, Interval = 0.01),
