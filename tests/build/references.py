@@ -157,3 +157,47 @@ def nonlinear_algebraic(t, c=1.0):
 
     y = _ivp(lambda _, s: [-z_of(s[0])], [2.0], t)
     return {"x": y[:, 0], "z": np.array([z_of(v) for v in y[:, 0]])}
+
+
+def contact_oscillator(t, m, k=400.0, gap=0.1, f=2.0):
+    """One-sided contact: m y'' = f - k (y - gap) for y > gap, else f; from rest at y = 0."""
+
+    def make(contact):
+        def rhs(_, s):
+            force = -k * (s[0] - gap) if contact else 0.0
+            return [s[1], (f + force) / m]
+
+        return rhs
+
+    def crossing(direction):
+        def e(_, s):
+            return s[0] - gap
+
+        e.terminal, e.direction = True, direction
+        return e
+
+    out = np.empty((len(t), 2))
+    filled, t0, state, contact = 0, t[0], np.array([0.0, 0.0]), False
+    while filled < len(t):
+        sol = solve_ivp(make(contact), (t0, t[-1]), state, method="DOP853", rtol=RTOL,
+                        atol=ATOL, events=[crossing(-1 if contact else 1)], dense_output=True)
+        teval = t[filled:]
+        mask = teval <= sol.t[-1]
+        out[filled:filled + mask.sum()] = sol.sol(teval[mask]).T
+        filled += int(mask.sum())
+        if sol.status != 1:
+            break
+        t0, state, contact = sol.t[-1], sol.y[:, -1].copy(), not contact
+    force = np.where(out[:, 0] > gap, -k * (out[:, 0] - gap), 0.0)
+    return out[:, 0], force
+
+
+def component_array(t):
+    res = {}
+    total = np.zeros_like(t)
+    for i, m in enumerate((1.0, 2.0, 3.0, 4.0), start=1):
+        y, force = contact_oscillator(t, m)
+        res[f"y_out[{i}]"] = y
+        total += force
+    res["F_total"] = total
+    return res

@@ -18,6 +18,7 @@ CASES = {
     "ExtendsRecord": (ref.extends_record, 3.0, 0.01, {}),
     "InitialEquations": (ref.initial_equations, 3.0, 0.01, {}),
     "NonlinearAlgebraic": (ref.nonlinear_algebraic, 3.0, 0.01, {}),
+    "ComponentArray": (ref.component_array, 2.0, 0.005, {}),
 }
 
 

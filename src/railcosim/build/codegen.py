@@ -191,6 +191,7 @@ def generate(fm: FlatModel) -> Generated:
     sol = index1.solve(fm.name, fm.residual, unknowns, names, fm.residual_text, known_names)
 
     pc_exprs = _resolve_calculated(params, fm.calculated, fm.name)
+    _mark_structural(fm, pc_exprs)
     f_param = ca.Function("rcs_param", [p], [_vec(pc_exprs)], ["p"], ["pc"])
 
     # ---------------------------------------------------------------- ode
@@ -292,6 +293,16 @@ def generate(fm: FlatModel) -> Generated:
             "event_indicators": len(fm.relations),
         },
     )
+
+
+def _mark_structural(fm: FlatModel, pc_exprs: list) -> None:
+    """Integer/Boolean parameters used by no equation were consumed at build time
+    (array sizes, for-ranges): they are exported as constants, not as tunable parameters."""
+    starts = [s.start for s in fm.states if s.start is not None and not isinstance(s.start, float)]
+    used = ca.vertcat(fm.residual, fm.initial_residual, *[ca.SX(e) for e in pc_exprs + starts])
+    for s in fm.parameters:
+        if s.type in ("Integer", "Boolean") and not ca.depends_on(used, s.sym):
+            s.structural = True
 
 
 def fm_nx(fm: FlatModel) -> int:

@@ -297,6 +297,7 @@ def flatten_model(
     where = f"model '{model_name}'"
     flat.equations = _unroll(flat.equations, flat, where)
     flat.initial_equations = _unroll(flat.initial_equations, flat, where)
+    wa.expand_component_arrays(flat)
     extractor = _RelationExtractor(flat)
     extractor.visit(flat.equations)
     flat.equations.extend(extractor.indicator_equations)

@@ -84,7 +84,10 @@ def variable_entries(gen: Generated, fm: FlatModel) -> list[Entry]:
             s.start if isinstance(s.start, float) else 0.0,
         )
     for k, s in enumerate(L.parameters):
-        add(s, L.off_p + k, "parameter", "fixed", "exact", float(s.value))
+        if s.structural:  # fixed at build time (array size, for-range)
+            add(s, L.off_p + k, "local", "constant", "exact", float(s.value))
+        else:
+            add(s, L.off_p + k, "parameter", "fixed", "exact", float(s.value))
     for k, s in enumerate(L.calculated):
         add(s, L.off_pc + k, "calculatedParameter", "fixed", "calculated", None)
     return entries

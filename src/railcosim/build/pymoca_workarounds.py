@@ -17,7 +17,14 @@ shows the defect on plain pymoca and the fix (or clear rejection) here.
    (``input SI.Torque tau``), so the input silently becomes an unknown.
    :func:`top_level_causality` reads the prefixes before flattening and
    :func:`restore_causality` puts them back on the flat symbols.
-4. **Modifier scope** -- pymoca resolves names in the right-hand side of a
+4. **Arrays of components** -- pymoca flattens ``W ws[4]`` into vector
+   symbols ``ws.y`` (one dimension list per name segment) and keeps the
+   component's equations in vector form, which its CasADi generator then
+   multiplies as matrices (``ws.m*der(ws.v)`` fails) and which would hide
+   per-element events. :func:`expand_component_arrays` replaces every
+   component-array symbol by scalar element symbols ``ws[1].y`` ... and every
+   equation by its per-element copies.
+5. **Modifier scope** -- pymoca resolves names in the right-hand side of a
    modification in the scope of the *modified* component instead of the
    enclosing class, so ``C c(p = p)`` binds ``c.p`` to itself and
    ``C c(q = 2*p)`` uses ``c.p``. Silently wrong; :func:`check_modifier_scope`
@@ -124,10 +131,20 @@ def walk(node: object) -> Iterator[object]:
 
 
 def _cref_head_names(expr: object) -> set[str]:
-    names = set()
-    for node in walk(expr):
-        if isinstance(node, ast.ComponentRef) and node.name:
-            names.add(node.name)
+    """First identifiers of the component references in ``expr`` (``a.b[i]`` -> a, i)."""
+    names: set[str] = set()
+    stack = [expr]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, ast.ComponentRef):
+            if node.name:
+                names.add(node.name)
+            ref: ast.ComponentRef | None = node
+            while ref is not None:  # subscripts anywhere along a.b[i].c
+                stack.extend(sub for row in ref.indices for sub in row if sub is not None)
+                ref = ref.child[0] if ref.child else None
+            continue
+        stack.extend(_children(node))
     return names
 
 
@@ -352,7 +369,158 @@ def restore_causality(flat: ast.Class, causality: dict[str, str]) -> list[str]:
     return fixed
 
 
-# --------------------------------------------------------------------------- 4. modifier scope
+# --------------------------------------------------------------------------- 4. component arrays
+
+
+def _segment_dims(sym: ast.Symbol) -> list[list]:
+    return sym.dimensions
+
+
+def _literal_int(node) -> int | None:
+    if isinstance(node, ast.Primary) and isinstance(node.value, int):
+        return node.value
+    if isinstance(node, ast.Primary) and isinstance(node.value, float) and node.value.is_integer():
+        return int(node.value)
+    return None
+
+
+def _array_shape(sym: ast.Symbol, flat: ast.Class) -> list[int] | None:
+    """Sizes of the component-array segments of a flat symbol (all but the last), or None."""
+    dims = sym.dimensions
+    if len(dims) < 2:
+        return None
+    shape: list[int] = []
+    for seg in dims[:-1]:
+        for d in seg:
+            if isinstance(d, ast.Primary) and d.value is None:
+                continue
+            n = _literal_int(d)
+            if n is None and isinstance(d, ast.ComponentRef) and d.name in flat.symbols:
+                n = _literal_int(flat.symbols[d.name].value)
+            if n is None:
+                raise UnsupportedModelicaError(
+                    f"array of components '{sym.name}': size {d!r} is not a literal or "
+                    "Integer parameter"
+                )
+            shape.append(n)
+    return shape or None
+
+
+def _element_names(name: str, shape: list[int], seg_has_dim: list[bool]) -> list[tuple]:
+    import itertools
+
+    parts = name.split(".")
+    out = []
+    for combo in itertools.product(*[range(1, n + 1) for n in shape]):
+        it = iter(combo)
+        pieces = []
+        for part, has in zip(parts, seg_has_dim, strict=False):
+            pieces.append(f"{part}[{next(it)}]" if has else part)
+        pieces.extend(parts[len(seg_has_dim):])
+        out.append((combo, ".".join(pieces)))
+    return out
+
+
+def _pick(value, k: int, n: int):
+    """Element k of a per-element binding (Array of length n), else the binding itself."""
+    if isinstance(value, ast.Array) and len(value.values) == n:
+        return copy.deepcopy(value.values[k])
+    return copy.deepcopy(value)
+
+
+def expand_component_arrays(flat: ast.Class) -> int:
+    """Scalarise arrays of components in a flat class (see module docstring, item 4)."""
+    arrays: dict[str, tuple[list[int], list[tuple]]] = {}
+    new_symbols: dict[str, ast.Symbol] = {}
+    for name, sym in flat.symbols.items():
+        shape = _array_shape(sym, flat)
+        if shape is None:
+            new_symbols[name] = sym
+            continue
+        has = [any(not (isinstance(d, ast.Primary) and d.value is None) for d in seg)
+               for seg in sym.dimensions[:-1]]
+        elements = _element_names(name, shape, has)
+        arrays[name] = (shape, elements)
+        n = len(elements)
+        for k, (_, ename) in enumerate(elements):
+            el = copy.copy(sym)
+            el.name = ename
+            el.dimensions = [copy.deepcopy(sym.dimensions[-1])]
+            for attr in ("value", "start", "min", "max", "nominal", "fixed"):
+                setattr(el, attr, _pick(getattr(sym, attr), k, n))
+            new_symbols[ename] = el
+    if not arrays:
+        return 0
+    flat.symbols = type(flat.symbols)(new_symbols)
+
+    def element_ref(ref: ast.ComponentRef, combo: tuple | None) -> ast.ComponentRef:
+        shape, elements = arrays[ref.name]
+        n_seg = len(ref.indices)
+        idx_rows = ref.indices
+        # indices: one row per name segment; array segments first, last segment = own dims
+        literal = []
+        for row in idx_rows[: n_seg - 1]:
+            for sub in row:
+                if sub is None:
+                    continue
+                v = _literal_int(sub)
+                if v is None:
+                    raise UnsupportedModelicaError(
+                        f"reference to '{ref.name}' with a non-literal subscript {sub!r}; "
+                        "subscripts of component arrays must be literals or for-indices"
+                    )
+                literal.append(v)
+        if literal and combo is None:
+            if len(literal) != len(shape):
+                raise UnsupportedModelicaError(
+                    f"reference to '{ref.name}' needs {len(shape)} subscript(s)"
+                )
+            combo = tuple(literal)
+        if combo is None:
+            raise _Vectorized(ref.name)
+        name = next(e for c, e in elements if c == combo)
+        own = idx_rows[-1] if n_seg > 1 else [None]
+        return ast.ComponentRef(name=name, indices=[copy.deepcopy(own)])
+
+    def rewrite(node, combo):
+        if isinstance(node, ast.ComponentRef) and node.name in arrays:
+            return element_ref(node, combo)
+        if isinstance(node, ast.Symbol) and node.name in arrays:
+            return element_ref(ast.ComponentRef(name=node.name, indices=[[None]] * 2), combo)
+        if isinstance(node, list):
+            return [rewrite(x, combo) for x in node]
+        if isinstance(node, ast.Node) and not isinstance(node, (ast.Class, ast.Symbol)):
+            new = copy.copy(node)
+            for key, value in node.__dict__.items():
+                if key == "parent":
+                    continue
+                if isinstance(value, (ast.Node, list)):
+                    setattr(new, key, rewrite(value, combo))
+            return new
+        return node
+
+    def expand(equations: list) -> list:
+        out = []
+        for eq in equations:
+            try:
+                out.append(rewrite(eq, None))
+            except _Vectorized as vec:
+                shape, elements = arrays[vec.name]
+                for combo, _ in elements:
+                    out.append(rewrite(eq, combo))
+        return out
+
+    flat.equations = expand(flat.equations)
+    flat.initial_equations = expand(flat.initial_equations)
+    return len(arrays)
+
+
+class _Vectorized(Exception):
+    def __init__(self, name: str) -> None:
+        self.name = name
+
+
+# --------------------------------------------------------------------------- 5. modifier scope
 
 
 def _class_element_names(cls: ast.Class, tree: ast.Tree, seen: set[int] | None = None) -> set[str]:

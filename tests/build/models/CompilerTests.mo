@@ -203,6 +203,41 @@ package CompilerTests "Small standard-Modelica models that exercise the embedded
     der(w2) = tau;
     phi1 = phi2;
   end Index2;
+  record ContactData "Contact parameters shared by all oscillators"
+    parameter Real k(unit = "N/m") = 900 "contact stiffness";
+    parameter Real gap(unit = "m") = 0.1 "clearance";
+  end ContactData;
+
+  model ContactOscillator "Mass pushed by a force against a one-sided dead-band contact"
+    parameter Real m(unit = "kg") = 1 "mass";
+    parameter Real k(unit = "N/m") = 900 "contact stiffness";
+    parameter Real gap(unit = "m") = 0.1 "clearance";
+    parameter Boolean contactOn = true "contact spring present";
+    input Real f(unit = "N") "applied force";
+    Real y(unit = "m", start = 0, fixed = true) "position";
+    Real v(unit = "m/s", start = 0, fixed = true) "velocity";
+    Real F(unit = "N") "contact force";
+  equation
+    F = if contactOn and y > gap then -k*(y - gap) else 0;
+    der(y) = v;
+    m*der(v) = f + F;
+  end ContactOscillator;
+
+  model ComponentArray "Array of four components with per-element and 'each' modifiers"
+    parameter Integer n = 4 "number of oscillators";
+    parameter ContactData contact(k = 400) "shared contact data";
+    input Real f_in[n](each start = 2, each unit = "N") "applied forces";
+    output Real y_out[n](each unit = "m") "positions";
+    output Real F_total(unit = "N") "sum of the contact forces";
+    ContactOscillator osc[n](each k = contact.k, each gap = contact.gap, m = {1, 2, 3, 4});
+  equation
+    for i in 1:n loop
+      osc[i].f = f_in[i];
+      y_out[i] = osc[i].y;
+    end for;
+    F_total = sum(osc[i].F for i in 1:n);
+  end ComponentArray;
+
   model NaNTrap "Output becomes NaN when the state turns negative (t > 0.5)"
     Real x(start = 0.5, fixed = true);
     output Real root_x "square root of x: NaN for t > 0.5";
