@@ -946,6 +946,13 @@ static fmi2Status rcs_rk4(rcs_inst_t* I, double tend)
         if (rcs_eval(I, t1, I->xs, I->k4, I->wd, I->gd, 1)) return fmi2Error;
         for (i = 0; i < RCS_NX; i++)
             I->xn[i] = x0[i] + hh / 6.0 * (k1[i] + 2.0 * I->k2[i] + 2.0 * I->k3[i] + I->k4[i]);
+        for (i = 0; i < RCS_NX; i++) {
+            if (!isfinite(I->xn[i])) {
+                RCS_ERR(I, "variable '%s' is %s at t=%.17g", rcs_slot_name(RCS_OFF_X + i),
+                        isnan(I->xn[i]) ? "NaN" : "Inf", t1);
+                return fmi2Error;
+            }
+        }
         if (rcs_eval(I, t1, I->xn, I->k7, I->w7, I->g7, 1)) return fmi2Error;
 
         if (rcs_first_change(d->sw, I->g7) >= 0) {
