@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
 
 from railcosim.build import build_fmu, omc_available
 from railcosim.build.fmu import cache_key
@@ -21,6 +22,7 @@ def test_build_exports_and_inspect(tmp_path, capsys):
     assert "RailCoSim.Examples.DrivenShaft" in out
     fmu = tmp_path / "DrivenShaft.fmu"
     assert fmu.is_file()
+    assert validate_fmu(str(fmu)) == []
     assert main(["inspect", str(fmu)]) == 0
     text = capsys.readouterr().out
     for expected in ("tau_motor", "input", "N.m", "w_wheel", "output", "rad/s",
@@ -33,7 +35,9 @@ def test_build_exports_and_inspect(tmp_path, capsys):
 def test_driven_shaft_reaches_the_analytic_steady_state(tmp_path):
     """Steady state: both speeds = tau/d_resistance, shaft torque = tau (no inertia torque)."""
     result = build_fmu("RailCoSim.Examples.DrivenShaft", [MODELICA], tmp_path)
-    res = simulate_fmu(str(result.fmu), stop_time=200.0, output_interval=1.0,
+    # time constant (J_rotor + J_wheelset)/d = 14 s; the transient is < 1e-12 after 400 s
+    res = simulate_fmu(str(result.fmu), stop_time=400.0, output_interval=1.0,
+                       relative_tolerance=1e-10,
                        output=["w_motor", "w_wheel", "tau_shaft", "P_loss"])
     tau, d = 500.0, 12.0
     assert res["w_wheel"][-1] == pytest.approx(tau / d, rel=1e-6)

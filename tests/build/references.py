@@ -122,7 +122,8 @@ def dead_band(t, m=1.0, k=1e4, gap=0.01, F0=0.0, x0=0.0, v0=0.5):
                         atol=ATOL, events=events, dense_output=True)
         t_end = sol.t[-1]
         mask = teval <= t_end
-        out[filled:filled + mask.sum()] = sol.sol(teval[mask]).T
+        if mask.any():
+            out[filled:filled + mask.sum()] = sol.sol(teval[mask]).T
         filled += int(mask.sum())
         if sol.status != 1:
             break
@@ -183,7 +184,8 @@ def contact_oscillator(t, m, k=400.0, gap=0.1, f=2.0):
                         atol=ATOL, events=[crossing(-1 if contact else 1)], dense_output=True)
         teval = t[filled:]
         mask = teval <= sol.t[-1]
-        out[filled:filled + mask.sum()] = sol.sol(teval[mask]).T
+        if mask.any():
+            out[filled:filled + mask.sum()] = sol.sol(teval[mask]).T
         filled += int(mask.sum())
         if sol.status != 1:
             break
@@ -198,6 +200,7 @@ def component_array(t):
     for i, m in enumerate((1.0, 2.0, 3.0, 4.0), start=1):
         y, force = contact_oscillator(t, m)
         res[f"y_out[{i}]"] = y
+        res[f"osc[{i}].y"] = y
         total += force
     res["F_total"] = total
     return res

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu, validate_fmu
+from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
 
 from . import references as ref
 
@@ -45,9 +46,15 @@ def test_simulation_matches_independent_solution(build_test_fmu, model):
         output=list(expected), start_values=start,
     )
     assert np.allclose(res["time"], t, rtol=0, atol=1e-12)
+    md = read_model_description(str(result.fmu))
+    states = {v.derivative.name for v in md.modelVariables if v.derivative is not None}
     errors = {name: max_relative_error(res[name], values) for name, values in expected.items()}
-    worst = max(errors, key=errors.get)
-    assert errors[worst] <= 1e-6, f"{model}: {worst} relative error {errors[worst]:.2e}"
+    # states: the criterion; derived outputs (e.g. a stiff contact force k*x) may
+    # amplify the state error by their gain, so they get one more digit of slack
+    for name, err in errors.items():
+        bound = 1e-6 if name in states else 1e-5
+        assert err <= bound, f"{model}: {name} relative error {err:.2e} > {bound:.0e}"
+    assert states & set(expected), "the comparison must include at least one state"
 
 
 def test_dead_band_is_not_smeared_by_large_communication_steps(build_test_fmu):

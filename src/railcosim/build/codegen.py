@@ -504,6 +504,7 @@ def write_sources(
         _c_array("char* const", "rcs_real_name", [_c_string(n) for n in names]),
         _c_array("double", "rcs_u_start", [_c_double(v) for v in u_start]),
         _c_array("double", "rcs_p_start", [_c_double(v) for v in p_start]),
+        _c_array("double", "rcs_x_nominal", [_c_double(s.nominal or 1.0) for s in L.states]),
         _c_array("int", "rcs_zc_kind", [str(r.kind) for r in gen.relations]),
         _c_array("char* const", "rcs_zc_text", [_c_string(r.text) for r in gen.relations]),
         "#endif",

@@ -133,8 +133,8 @@ package CompilerTests "Small standard-Modelica models that exercise the embedded
     parameter Real k(unit = "N/m") = 1e4 "contact stiffness";
     parameter Real gap(unit = "m") = 0.01 "clearance each side";
     parameter Real F0(unit = "N") = 0.0 "constant force";
-    Real x(unit = "m", start = 0.0, fixed = true) "position";
-    Real v(unit = "m/s", start = 0.5, fixed = true) "velocity";
+    Real x(unit = "m", start = 0.0, fixed = true, nominal = 0.01) "position";
+    Real v(unit = "m/s", start = 0.5, fixed = true, nominal = 0.5) "velocity";
     output Real F_contact(unit = "N") "contact force";
   equation
     F_contact = if x > gap then -k*(x - gap) elseif x < -gap then -k*(x + gap) else 0;

@@ -349,13 +349,17 @@ static double rcs_par_h(const rcs_inst_t* I)
 #endif
 }
 
-/* effective integration tolerance (rtol = atol) */
+/* Effective local error target of the adaptive integrator.  The FMI tolerance
+ * (or _solver_tol) is read as the target for the *global* relative error; an
+ * embedded Runge-Kutta pair controls the error per step, and on long or
+ * oscillatory runs the global error exceeds the local target by one to two
+ * orders of magnitude, so steps are controlled to RCS_LOCAL_TOL_FACTOR*tol. */
+#define RCS_LOCAL_TOL_FACTOR 0.1
 static double rcs_eff_tol(const rcs_inst_t* I)
 {
     double t = rcs_par_tol(I);
-    if (t > 0.0) return t;
-    if (I->d.tol_defined && I->d.tolerance > 0.0) return I->d.tolerance;
-    return RCS_DEFAULT_TOL;
+    if (!(t > 0.0)) t = (I->d.tol_defined && I->d.tolerance > 0.0) ? I->d.tolerance : RCS_DEFAULT_TOL;
+    return RCS_LOCAL_TOL_FACTOR * t;
 }
 
 /* ------------------------------------------------------------------------ */
@@ -752,14 +756,14 @@ static fmi2Status rcs_apply_event(rcs_inst_t* I, double tb)
     return rcs_sw_fixpoint(I, tb, v + RCS_OFF_X, v + RCS_OFF_DX, v + RCS_OFF_W, d->g, 1, 1);
 }
 
-/* RMS norm of a[i]/(atol + rtol*|x[i]|) */
+/* RMS norm of a[i]/(atol_i + rtol*|x[i]|) with atol_i = tol*nominal_i */
 static double rcs_wnorm(const double* a, const double* x, double tol)
 {
     double s = 0.0;
     int i;
     if (RCS_NX == 0) return 0.0;
     for (i = 0; i < RCS_NX; i++) {
-        double q = a[i] / (tol + tol * fabs(x[i]));
+        double q = a[i] / (tol * rcs_x_nominal[i] + tol * fabs(x[i]));
         s += q * q;
     }
     return sqrt(s / (double)RCS_NX1);
@@ -858,7 +862,7 @@ static fmi2Status rcs_dopri(rcs_inst_t* I, double tend)
         for (i = 0; i < RCS_NX; i++) {
             double e = hh * (DP_E1 * k1[i] + DP_E3 * I->k3[i] + DP_E4 * I->k4[i] +
                              DP_E5 * I->k5[i] + DP_E6 * I->k6[i] + DP_E7 * I->k7[i]);
-            double sc = tol + tol * fmax(fabs(x0[i]), fabs(I->xn[i]));
+            double sc = tol * rcs_x_nominal[i] + tol * fmax(fabs(x0[i]), fabs(I->xn[i]));
             double q = e / sc;
             sq += q * q;
             if (fabs(q) > qmax || !isfinite(q)) { qmax = fabs(q); worst = i; }
