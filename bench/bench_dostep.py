@@ -26,15 +26,27 @@ sys.path.insert(0, str(ROOT / "src"))
 
 from railcosim.build import build_fmu  # noqa: E402
 
-MODELS = ["FirstOrder", "RotationalChain", "MassChain", "FunctionAlgorithm", "DeadBand",
-          "ExtendsRecord", "InitialEquations", "NonlinearAlgebraic"]
+MODELS = [
+    "FirstOrder",
+    "RotationalChain",
+    "MassChain",
+    "FunctionAlgorithm",
+    "DeadBand",
+    "ExtendsRecord",
+    "InitialEquations",
+    "NonlinearAlgebraic",
+]
 
 
 def time_dostep(fmu_path: Path, steps: int, h: float, tol: float) -> float:
     md = read_model_description(str(fmu_path))
     unzip = extract(str(fmu_path))
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bench")
+    slave = FMU2Slave(
+        guid=md.guid,
+        unzipDirectory=unzip,
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName="bench",
+    )
     samples = []
     for _ in range(5):
         slave.instantiate()
@@ -48,8 +60,12 @@ def time_dostep(fmu_path: Path, steps: int, h: float, tol: float) -> float:
         samples.append((time.perf_counter() - t0) / steps)
         slave.terminate()
         slave.freeInstance()
-        slave = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
-                          modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bench")
+        slave = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=unzip,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName="bench",
+        )
     return statistics.median(samples)
 
 
@@ -63,8 +79,9 @@ def main() -> None:
     print(f"doStep cost through FMPy, h = {args.h} s, tolerance {args.tol}, {args.steps} steps")
     print(f"{'model':<20} {'states':>6} {'build s':>8} {'us/doStep':>10}")
     for name in MODELS:
-        res = build_fmu(f"CompilerTests.{name}", [ROOT / "tests" / "build" / "models"], out,
-                        use_cache=False)
+        res = build_fmu(
+            f"CompilerTests.{name}", [ROOT / "tests" / "build" / "models"], out, use_cache=False
+        )
         us = time_dostep(res.fmu, args.steps, args.h, args.tol) * 1e6
         print(f"{name:<20} {res.stats['states']:>6} {res.seconds:>8.2f} {us:>10.2f}")
 

@@ -25,8 +25,16 @@ def test_build_exports_and_inspect(tmp_path, capsys):
     assert validate_fmu(str(fmu)) == []
     assert main(["inspect", str(fmu)]) == 0
     text = capsys.readouterr().out
-    for expected in ("tau_motor", "input", "N.m", "w_wheel", "output", "rad/s",
-                     "canGetAndSetFMUstate", "providesDirectionalDerivative"):
+    for expected in (
+        "tau_motor",
+        "input",
+        "N.m",
+        "w_wheel",
+        "output",
+        "rad/s",
+        "canGetAndSetFMUstate",
+        "providesDirectionalDerivative",
+    ):
         assert expected in text, expected
     line = next(ln for ln in text.splitlines() if ln.strip().startswith("tau_motor"))
     assert line.split()[:6] == ["tau_motor", "input", "continuous", "Real", "N.m", "500.0"]
@@ -36,9 +44,13 @@ def test_driven_shaft_reaches_the_analytic_steady_state(tmp_path):
     """Steady state: both speeds = tau/d_resistance, shaft torque = tau (no inertia torque)."""
     result = build_fmu("RailCoSim.Examples.DrivenShaft", [MODELICA], tmp_path)
     # time constant (J_rotor + J_wheelset)/d = 14 s; the transient is < 1e-12 after 400 s
-    res = simulate_fmu(str(result.fmu), stop_time=400.0, output_interval=1.0,
-                       relative_tolerance=1e-10,
-                       output=["w_motor", "w_wheel", "tau_shaft", "P_loss"])
+    res = simulate_fmu(
+        str(result.fmu),
+        stop_time=400.0,
+        output_interval=1.0,
+        relative_tolerance=1e-10,
+        output=["w_motor", "w_wheel", "tau_shaft", "P_loss"],
+    )
     tau, d = 500.0, 12.0
     assert res["w_wheel"][-1] == pytest.approx(tau / d, rel=1e-6)
     assert res["w_motor"][-1] == pytest.approx(tau / d, rel=1e-6)
@@ -72,18 +84,19 @@ def test_build_error_is_reported_without_traceback(tmp_path, capsys):
 def test_omc_compiler_reports_when_missing(tmp_path, capsys):
     if omc_available():
         pytest.skip("omc is installed here; the missing-omc message cannot be shown")
-    code = main(["build", "--compiler", "omc", "--modelica", str(MODELICA),
-                 "--out", str(tmp_path)])
+    code = main(["build", "--compiler", "omc", "--modelica", str(MODELICA), "--out", str(tmp_path)])
     assert code == 2
     assert "'omc' is not installed" in capsys.readouterr().err
 
 
-@pytest.mark.skipif(not omc_available(), reason="OpenModelica (omc) is not installed on this "
-                    "machine; the omc backend is exercised only where omc is on PATH")
+@pytest.mark.skipif(
+    not omc_available(),
+    reason="OpenModelica (omc) is not installed on this "
+    "machine; the omc backend is exercised only where omc is on PATH",
+)
 def test_omc_backend_builds_the_example(tmp_path):
     from railcosim.build import build_fmu_omc
 
     result = build_fmu_omc("RailCoSim.Examples.DrivenShaft", [MODELICA], tmp_path)
-    res = simulate_fmu(str(result.fmu), stop_time=200.0, output_interval=1.0,
-                       output=["w_wheel"])
+    res = simulate_fmu(str(result.fmu), stop_time=200.0, output_interval=1.0, output=["w_wheel"])
     assert res["w_wheel"][-1] == pytest.approx(500.0 / 12.0, rel=1e-4)

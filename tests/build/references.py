@@ -32,8 +32,14 @@ def rotational_chain(t, tau=10.0, J1=2.0, J2=0.5, c=200.0, d=3.0):
         return [w1, (tau + torque) / J1, w2, -torque / J2, w2 - w1]
 
     y = _ivp(f, [0, 0, 0, 0, 0], t)
-    return {"j1.phi": y[:, 0], "j1.w": y[:, 1], "j2.phi": y[:, 2], "j2.w": y[:, 3],
-            "sd.phi_rel": y[:, 4], "w2": y[:, 3]}
+    return {
+        "j1.phi": y[:, 0],
+        "j1.w": y[:, 1],
+        "j2.phi": y[:, 2],
+        "j2.w": y[:, 3],
+        "sd.phi_rel": y[:, 4],
+        "w2": y[:, 3],
+    }
 
 
 def mass_chain(t, m=(1.0, 2.0, 3.0, 4.0), c=50.0, d=0.4):
@@ -118,12 +124,20 @@ def dead_band(t, m=1.0, k=1e4, gap=0.01, F0=0.0, x0=0.0, v0=0.5):
     while filled < len(t):
         teval = t[filled:]
         events = [e for e, _ in exits[r]]
-        sol = solve_ivp(rhs_for(r), (t0, t[-1]), state, method="DOP853", rtol=RTOL,
-                        atol=ATOL, events=events, dense_output=True)
+        sol = solve_ivp(
+            rhs_for(r),
+            (t0, t[-1]),
+            state,
+            method="DOP853",
+            rtol=RTOL,
+            atol=ATOL,
+            events=events,
+            dense_output=True,
+        )
         t_end = sol.t[-1]
         mask = teval <= t_end
         if mask.any():
-            out[filled:filled + mask.sum()] = sol.sol(teval[mask]).T
+            out[filled : filled + mask.sum()] = sol.sol(teval[mask]).T
         filled += int(mask.sum())
         if sol.status != 1:
             break
@@ -180,12 +194,20 @@ def contact_oscillator(t, m, k=400.0, gap=0.1, f=2.0):
     out = np.empty((len(t), 2))
     filled, t0, state, contact = 0, t[0], np.array([0.0, 0.0]), False
     while filled < len(t):
-        sol = solve_ivp(make(contact), (t0, t[-1]), state, method="DOP853", rtol=RTOL,
-                        atol=ATOL, events=[crossing(-1 if contact else 1)], dense_output=True)
+        sol = solve_ivp(
+            make(contact),
+            (t0, t[-1]),
+            state,
+            method="DOP853",
+            rtol=RTOL,
+            atol=ATOL,
+            events=[crossing(-1 if contact else 1)],
+            dense_output=True,
+        )
         teval = t[filled:]
         mask = teval <= sol.t[-1]
         if mask.any():
-            out[filled:filled + mask.sum()] = sol.sol(teval[mask]).T
+            out[filled : filled + mask.sum()] = sol.sol(teval[mask]).T
         filled += int(mask.sum())
         if sol.status != 1:
             break

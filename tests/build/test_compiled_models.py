@@ -42,8 +42,12 @@ def test_simulation_matches_independent_solution(build_test_fmu, model):
     t = np.linspace(0.0, stop, round(stop / dt) + 1)
     expected = reference(t)
     res = simulate_fmu(
-        str(result.fmu), stop_time=stop, output_interval=dt, relative_tolerance=1e-8,
-        output=list(expected), start_values=start,
+        str(result.fmu),
+        stop_time=stop,
+        output_interval=dt,
+        relative_tolerance=1e-8,
+        output=list(expected),
+        start_values=start,
     )
     assert np.allclose(res["time"], t, rtol=0, atol=1e-12)
     md = read_model_description(str(result.fmu))
@@ -62,8 +66,9 @@ def test_dead_band_is_not_smeared_by_large_communication_steps(build_test_fmu):
     fmu = str(build_test_fmu("DeadBand").fmu)
     t = np.linspace(0.0, 1.0, 11)
     expected = ref.dead_band(t)
-    res = simulate_fmu(fmu, stop_time=1.0, output_interval=0.1, relative_tolerance=1e-8,
-                       output=["x", "v"])
+    res = simulate_fmu(
+        fmu, stop_time=1.0, output_interval=0.1, relative_tolerance=1e-8, output=["x", "v"]
+    )
     assert max_relative_error(res["x"], expected["x"]) <= 1e-6
     assert max_relative_error(res["v"], expected["v"]) <= 1e-6
 
@@ -74,8 +79,13 @@ def test_fixed_step_rk4_option_converges_with_fourth_order(build_test_fmu):
     exact = ref.extends_record(t)["x"]
     errors = []
     for h in (0.02, 0.01):
-        res = simulate_fmu(fmu, stop_time=3.0, output_interval=0.1, output=["x"],
-                           start_values={"_solver_method": 2, "_solver_h": h})
+        res = simulate_fmu(
+            fmu,
+            stop_time=3.0,
+            output_interval=0.1,
+            output=["x"],
+            start_values={"_solver_method": 2, "_solver_h": h},
+        )
         errors.append(float(np.max(np.abs(res["x"] - exact))))
     order = np.log2(errors[0] / errors[1])
     assert 3.5 < order < 4.5, f"observed order {order:.2f} from errors {errors}"
@@ -84,7 +94,13 @@ def test_fixed_step_rk4_option_converges_with_fourth_order(build_test_fmu):
 def test_parameter_change_before_initialization_is_used(build_test_fmu):
     fmu = str(build_test_fmu("FirstOrder").fmu)
     t = np.linspace(0, 1, 101)
-    res = simulate_fmu(fmu, stop_time=1.0, output_interval=0.01, relative_tolerance=1e-8,
-                       output=["y"], start_values={"k": 3.0, "T": 0.2, "u": -1.0})
+    res = simulate_fmu(
+        fmu,
+        stop_time=1.0,
+        output_interval=0.01,
+        relative_tolerance=1e-8,
+        output=["y"],
+        start_values={"k": 3.0, "T": 0.2, "u": -1.0},
+    )
     expected = ref.first_order(t, k=3.0, T=0.2, u=-1.0)["y"]
     assert max_relative_error(res["y"], expected) <= 1e-6

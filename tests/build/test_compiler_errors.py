@@ -36,8 +36,9 @@ def test_syntax_error_names_file_and_line(tmp_path):
 
 def test_underdetermined_model_reports_counts(tmp_path):
     src = tmp_path / "U.mo"
-    src.write_text("model U\n  Real x(start=1, fixed=true);\n  Real y;\nequation\n"
-                   "  der(x) = -x;\nend U;\n")
+    src.write_text(
+        "model U\n  Real x(start=1, fixed=true);\n  Real y;\nequation\n  der(x) = -x;\nend U;\n"
+    )
     with pytest.raises(StructuralError, match=r"underdetermined: 1 equations for 2 unknowns"):
         build_fmu("U", [src], tmp_path / "out", use_cache=False)
 
@@ -49,7 +50,9 @@ def test_unknown_model_name_is_reported(tmp_path):
 
 def test_when_equation_is_rejected_clearly(tmp_path):
     src = tmp_path / "W.mo"
-    src.write_text("model W\n  Real x(start=1, fixed=true);\nequation\n  der(x) = -x;\n"
-                   "  when x < 0.5 then\n    reinit(x, 1);\n  end when;\nend W;\n")
+    src.write_text(
+        "model W\n  Real x(start=1, fixed=true);\nequation\n  der(x) = -x;\n"
+        "  when x < 0.5 then\n    reinit(x, 1);\n  end when;\nend W;\n"
+    )
     with pytest.raises(BuildError, match="when"):
         build_fmu("W", [src], tmp_path / "out", use_cache=False)

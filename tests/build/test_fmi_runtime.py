@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import shutil
+from ctypes import byref
 
 import numpy as np
 import pytest
-from ctypes import byref
-
 from fmpy import calloc, extract, free, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
@@ -29,9 +28,12 @@ class Slave:
         self.md = md
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.types = {v.name: v.type for v in md.modelVariables}
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
-                             modelIdentifier=md.coSimulation.modelIdentifier,
-                             instanceName=name)
+        self.fmu = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=unzipdir,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
         callbacks = None
         if logger is not None:
             callbacks = fmi2CallbackFunctions()
@@ -67,8 +69,10 @@ def unzipped(build_test_fmu, tmp_path_factory):
     def get(model):
         if model not in dirs:
             fmu = str(build_test_fmu(model).fmu)
-            dirs[model] = (extract(fmu, str(tmp_path_factory.mktemp(model))),
-                           read_model_description(fmu))
+            dirs[model] = (
+                extract(fmu, str(tmp_path_factory.mktemp(model))),
+                read_model_description(fmu),
+            )
         return dirs[model]
 
     yield get
@@ -119,8 +123,12 @@ def test_serialized_state_restores_into_another_instance(unzipped):
 
 def test_four_instances_in_one_process_are_independent(unzipped):
     d, md = unzipped("FirstOrder")
-    settings = [dict(k=1.0, T=0.5, u=1.0), dict(k=2.0, T=0.1, u=-1.0),
-                dict(k=0.5, T=1.0, u=3.0), dict(k=4.0, T=0.3, u=0.2)]
+    settings = [
+        dict(k=1.0, T=0.5, u=1.0),
+        dict(k=2.0, T=0.1, u=-1.0),
+        dict(k=0.5, T=1.0, u=3.0),
+        dict(k=4.0, T=0.3, u=0.2),
+    ]
     slaves = [Slave(d, md, f"axle{i + 1}") for i in range(4)]
     for s, kw in zip(slaves, settings, strict=True):
         s.init(**kw)

@@ -124,8 +124,11 @@ def test_modifier_scope_bug_is_rejected_naming_the_component(tmp_path):
 
 def test_modifier_from_enclosing_scope_without_clash_is_accepted(tmp_path):
     src = tmp_path / "S2.mo"
-    src.write_text(MODIFIER_SCOPE.replace("parameter Real p = 7;", "parameter Real p_c = 7;")
-                   .replace("C c(p = p);", "C c(p = p_c);"))
+    src.write_text(
+        MODIFIER_SCOPE.replace("parameter Real p = 7;", "parameter Real p_c = 7;").replace(
+            "C c(p = p);", "C c(p = p_c);"
+        )
+    )
     fm = build_flat_model([src], "S.Top")
     bound = {s.name: s.value for s in fm.parameters + fm.calculated}
     assert bound["p_c"] == 7.0

@@ -32,7 +32,8 @@ SOLVER_PARAMETERS = (
         "_solver_method",
         "Integer",
         1,
-        "internal integrator: 1 = adaptive Dormand-Prince 5(4) with event location, 2 = fixed-step RK4",
+        "internal integrator: 1 = adaptive Dormand-Prince 5(4) with event location, "
+        "2 = fixed-step RK4",
     ),
     (
         "_solver_h",
@@ -177,8 +178,6 @@ def generate(fm: FlatModel) -> Generated:
     layout = Layout(fm.states, fm.algebraics, fm.inputs, params, fm.calculated)
 
     x = _vec([s.sym for s in fm.states])
-    dx = _vec(fm.derivatives)
-    w = _vec([s.sym for s in fm.algebraics])
     u = _vec([s.sym for s in fm.inputs])
     p = _vec([s.sym for s in params])
     pc = _vec([s.sym for s in fm.calculated])

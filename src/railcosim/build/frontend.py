@@ -16,6 +16,7 @@ bands, saturations) do not degrade the accuracy of the integrator.
 
 from __future__ import annotations
 
+import contextlib
 import copy
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -140,10 +141,8 @@ def _fold_integer_indices(node: Any) -> Any:
             for row in item.indices:
                 for k, sub in enumerate(row):
                     if isinstance(sub, ast.Expression):
-                        try:
+                        with contextlib.suppress(ValueError):
                             row[k] = ast.Primary(value=_fold_const(sub))
-                        except ValueError:
-                            pass
     return node
 
 

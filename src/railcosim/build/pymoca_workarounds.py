@@ -416,7 +416,7 @@ def _element_names(name: str, shape: list[int], seg_has_dim: list[bool]) -> list
         pieces = []
         for part, has in zip(parts, seg_has_dim, strict=False):
             pieces.append(f"{part}[{next(it)}]" if has else part)
-        pieces.extend(parts[len(seg_has_dim):])
+        pieces.extend(parts[len(seg_has_dim) :])
         out.append((combo, ".".join(pieces)))
     return out
 
@@ -437,8 +437,10 @@ def expand_component_arrays(flat: ast.Class) -> int:
         if shape is None:
             new_symbols[name] = sym
             continue
-        has = [any(not (isinstance(d, ast.Primary) and d.value is None) for d in seg)
-               for seg in sym.dimensions[:-1]]
+        has = [
+            any(not (isinstance(d, ast.Primary) and d.value is None) for d in seg)
+            for seg in sym.dimensions[:-1]
+        ]
         elements = _element_names(name, shape, has)
         arrays[name] = (shape, elements)
         n = len(elements)
