@@ -152,8 +152,8 @@ DERIVED_INPUT = """
 package D
   type Torque = Real(unit = "N.m");
   model M
-    input Torque tau(start = 2);
-    output Torque y;
+    input Torque tau(start = 2) "drive torque";
+    output Torque y "three times the angle";
     Real x(start = 0, fixed = true);
   equation
     der(x) = tau;
@@ -163,10 +163,11 @@ end D;
 """
 
 
-def test_plain_pymoca_drops_input_prefix_of_derived_type():
+def test_plain_pymoca_drops_input_prefix_and_description_of_derived_type():
     tree = pymoca_parser.parse(DERIVED_INPUT)
     flat = flatten(tree, ast.ComponentRef.from_string("D.M"))
     assert "input" not in flat.classes["D.M"].symbols["tau"].prefixes
+    assert flat.classes["D.M"].symbols["tau"].comment == ""
 
 
 def test_causality_of_derived_types_is_restored(tmp_path):
@@ -176,3 +177,5 @@ def test_causality_of_derived_types_is_restored(tmp_path):
     assert [s.name for s in fm.inputs] == ["tau"]
     assert fm.inputs[0].start == 2.0 and fm.inputs[0].unit == "N.m"
     assert [s.name for s in fm.algebraics if s.output] == ["y"]
+    assert fm.inputs[0].description == "drive torque"
+    assert next(s for s in fm.algebraics if s.name == "y").description == "three times the angle"

@@ -276,6 +276,7 @@ def flatten_model(
     wa.check_modifier_scope(tree)
     wa.rewrite_reductions(tree)
     causality = wa.top_level_causality(tree, model_name)
+    descriptions = wa.declared_descriptions(tree, model_name)
     original = wa._find_class(tree, model_name)
     if original is None:
         raise BuildError(
@@ -297,6 +298,7 @@ def flatten_model(
     flat.equations = _unroll(flat.equations, flat, where)
     flat.initial_equations = _unroll(flat.initial_equations, flat, where)
     wa.expand_component_arrays(flat)
+    wa.restore_descriptions(flat, descriptions)
     extractor = _RelationExtractor(flat)
     extractor.visit(flat.equations)
     flat.equations.extend(extractor.indicator_equations)

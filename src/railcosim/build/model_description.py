@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import datetime as _dt
+import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 
@@ -94,13 +95,18 @@ def variable_entries(gen: Generated, fm: FlatModel) -> list[Entry]:
 
 
 def _der_unit(unit: str | None) -> str | None:
+    """Unit of der(x) in Modelica unit syntax: 'm' -> 'm/s', 'm/s' -> 'm/s2', 'a/(b)' -> 'a/(b.s)'."""
     if not unit:
         return None
     if unit == "1":
         return "1/s"
-    if "/" in unit:
-        return f"{unit}.s-1" if "." not in unit.split("/")[1] else None
-    return f"{unit}/s"
+    if "/" not in unit:
+        return f"{unit}/s"
+    num, den = unit.split("/", 1)
+    m = re.fullmatch(r"s(\d*)", den)
+    if m:
+        return f"{num}/s{int(m.group(1) or 1) + 1}"
+    return f"{num}/({den.strip('()')}.s)"
 
 
 def write_model_description(

@@ -12,11 +12,12 @@ shows the defect on plain pymoca and the fix (or clear rejection) here.
    :func:`rewrite_reductions` turns each reduction into a temporary array
    variable filled by a for-equation: ``_sum3[i - a + 1] = expr`` and
    ``sum(_sum3)``, which pymoca handles.
-3. **Causality of derived types** -- pymoca drops the ``input``/``output``
-   prefix of a top-level declaration whose type is a derived type
-   (``input SI.Torque tau``), so the input silently becomes an unknown.
-   :func:`top_level_causality` reads the prefixes before flattening and
-   :func:`restore_causality` puts them back on the flat symbols.
+3. **Declarations of derived types** -- pymoca drops the ``input``/``output``
+   prefix and the description string of a declaration whose type is a
+   derived type (``input SI.Torque tau "drive torque"``), so the input
+   silently becomes an unknown. :func:`top_level_causality` and
+   :func:`declared_descriptions` read them before flattening;
+   :func:`restore_causality` and :func:`restore_descriptions` put them back.
 4. **Arrays of components** -- pymoca flattens ``W ws[4]`` into vector
    symbols ``ws.y`` (one dimension list per name segment) and keeps the
    component's equations in vector form, which its CasADi generator then
@@ -356,6 +357,58 @@ def top_level_causality(tree: ast.Tree, model_name: str) -> dict[str, str]:
             if base is not None:
                 pending.append(base)
     return out
+
+
+def _class_and_bases(cls: ast.Class, tree: ast.Tree) -> list[ast.Class]:
+    out, pending, seen = [], [cls], set()
+    while pending:
+        c = pending.pop()
+        if id(c) in seen:
+            continue
+        seen.add(id(c))
+        out.append(c)
+        for ext in c.extends:
+            base = _lookup_class(ext.component, c, tree)
+            if base is not None:
+                pending.append(base)
+    return out
+
+
+_COMPOSITE = ("model", "block", "connector", "record", "class", "expandable connector")
+
+
+def declared_descriptions(tree: ast.Tree, model_name: str) -> dict[str, str]:
+    """Description strings of every declaration in the instance tree, by flat name."""
+    out: dict[str, str] = {}
+    root = _find_class(tree, model_name)
+
+    def visit(cls: ast.Class, prefix: str, depth: int) -> None:
+        if depth > 32:
+            return
+        for c in _class_and_bases(cls, tree):
+            for sym in c.symbols.values():
+                name = prefix + sym.name
+                if sym.comment:
+                    out.setdefault(name, sym.comment)
+                sub = _lookup_class(sym.type, c, tree) if isinstance(sym.type, ast.ComponentRef) else None
+                if sub is not None and sub.type in _COMPOSITE:
+                    visit(sub, name + ".", depth + 1)
+
+    if root is not None:
+        visit(root, "", 0)
+    return out
+
+
+_SUBSCRIPTS = re.compile(r"\[[^\]]*\]")
+
+
+def restore_descriptions(flat: ast.Class, descriptions: dict[str, str]) -> None:
+    """Fill empty description strings of flat symbols (``ws[2].y`` matches ``ws.y``)."""
+    for name, sym in flat.symbols.items():
+        if not sym.comment:
+            text = descriptions.get(name) or descriptions.get(_SUBSCRIPTS.sub("", name))
+            if text:
+                sym.comment = text
 
 
 def restore_causality(flat: ast.Class, causality: dict[str, str]) -> list[str]:
