@@ -95,7 +95,7 @@ def variable_entries(gen: Generated, fm: FlatModel) -> list[Entry]:
 
 
 def _der_unit(unit: str | None) -> str | None:
-    """Unit of der(x) in Modelica unit syntax: 'm' -> 'm/s', 'm/s' -> 'm/s2', 'a/(b)' -> 'a/(b.s)'."""
+    """Unit of der(x) in Modelica unit syntax: 'm' -> 'm/s', 'm/s' -> 'm/s2', 'a/b' -> 'a/(b.s)'."""
     if not unit:
         return None
     if unit == "1":

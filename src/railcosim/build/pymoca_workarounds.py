@@ -390,7 +390,8 @@ def declared_descriptions(tree: ast.Tree, model_name: str) -> dict[str, str]:
                 name = prefix + sym.name
                 if sym.comment:
                     out.setdefault(name, sym.comment)
-                sub = _lookup_class(sym.type, c, tree) if isinstance(sym.type, ast.ComponentRef) else None
+                typed = isinstance(sym.type, ast.ComponentRef)
+                sub = _lookup_class(sym.type, c, tree) if typed else None
                 if sub is not None and sub.type in _COMPOSITE:
                     visit(sub, name + ".", depth + 1)
 
