@@ -86,46 +86,28 @@ def function_algorithm(t, a=(0.5, 1.0, 0.2)):
     return {"x": y[:, 0], "v": y[:, 1]}
 
 
-def dead_band(t, m=1.0, k=1e4, gap=0.01, F0=0.0, x0=0.0, v0=0.5):
-    """Piecewise-linear oscillator, integrated regime by regime with exact event restarts."""
+def _crossing(offset, direction):
+    """Terminal event x - offset = 0 crossed in ``direction``."""
 
-    def regime(x, v):
-        if x > gap or (x == gap and v > 0):
-            return 1
-        if x < -gap or (x == -gap and v < 0):
-            return -1
-        return 0
+    def e(_, s):
+        return s[0] - offset
 
-    def rhs_for(r):
-        def f(_, s):
-            x, v = s
-            force = -k * (x - gap) if r == 1 else (-k * (x + gap) if r == -1 else 0.0)
-            return [v, (force + F0) / m]
+    e.terminal, e.direction = True, direction
+    return e
 
-        return f
 
-    def event(offset, direction):
-        def e(_, s):
-            return s[0] - offset
+def _piecewise(t, state, regime, rhs_for, exits):
+    """Integrate a piecewise-smooth ODE regime by regime, restarting exactly at each event.
 
-        e.terminal, e.direction = True, direction
-        return e
-
-    # events that end each regime, and the regime entered
-    exits = {
-        0: [(event(gap, 1), 1), (event(-gap, -1), -1)],
-        1: [(event(gap, -1), 0)],
-        -1: [(event(-gap, 1), 0)],
-    }
-    t0, state = t[0], np.array([x0, v0])
-    out = np.empty((len(t), 2))
-    filled = 0
-    r = regime(*state)
+    ``rhs_for(r)`` is the right-hand side in regime r; ``exits[r]`` lists
+    ``(event, next_regime)`` pairs that end regime r.
+    """
+    out = np.empty((len(t), len(state)))
+    filled, t0, state = 0, t[0], np.asarray(state, dtype=float)
     while filled < len(t):
-        teval = t[filled:]
-        events = [e for e, _ in exits[r]]
+        events = [e for e, _ in exits[regime]]
         sol = solve_ivp(
-            rhs_for(r),
+            rhs_for(regime),
             (t0, t[-1]),
             state,
             method="DOP853",
@@ -134,16 +116,35 @@ def dead_band(t, m=1.0, k=1e4, gap=0.01, F0=0.0, x0=0.0, v0=0.5):
             events=events,
             dense_output=True,
         )
-        t_end = sol.t[-1]
-        mask = teval <= t_end
+        teval = t[filled:]
+        mask = teval <= sol.t[-1]
         if mask.any():
             out[filled : filled + mask.sum()] = sol.sol(teval[mask]).T
         filled += int(mask.sum())
         if sol.status != 1:
             break
         fired = next(i for i, te in enumerate(sol.t_events) if len(te))
-        t0, state = t_end, sol.y[:, -1].copy()
-        r = exits[r][fired][1]
+        t0, state, regime = sol.t[-1], sol.y[:, -1].copy(), exits[regime][fired][1]
+    return out
+
+
+def dead_band(t, m=1.0, k=1e4, gap=0.01, F0=0.0, x0=0.0, v0=0.5):
+    """Mass between two stops: free in |x| <= gap, spring k beyond (regimes 0, +1, -1)."""
+
+    def rhs_for(r):
+        def f(_, s):
+            force = -k * (s[0] - gap) if r == 1 else (-k * (s[0] + gap) if r == -1 else 0.0)
+            return [s[1], (force + F0) / m]
+
+        return f
+
+    exits = {
+        0: [(_crossing(gap, 1), 1), (_crossing(-gap, -1), -1)],
+        1: [(_crossing(gap, -1), 0)],
+        -1: [(_crossing(-gap, 1), 0)],
+    }
+    start = 1 if x0 > gap else (-1 if x0 < -gap else 0)
+    out = _piecewise(t, [x0, v0], start, rhs_for, exits)
     x = out[:, 0]
     fc = np.where(x > gap, -k * (x - gap), np.where(x < -gap, -k * (x + gap), 0.0))
     return {"x": out[:, 0], "v": out[:, 1], "F_contact": fc}
@@ -177,41 +178,15 @@ def nonlinear_algebraic(t, c=1.0):
 def contact_oscillator(t, m, k=400.0, gap=0.1, f=2.0):
     """One-sided contact: m y'' = f - k (y - gap) for y > gap, else f; from rest at y = 0."""
 
-    def make(contact):
+    def rhs_for(contact):
         def rhs(_, s):
             force = -k * (s[0] - gap) if contact else 0.0
             return [s[1], (f + force) / m]
 
         return rhs
 
-    def crossing(direction):
-        def e(_, s):
-            return s[0] - gap
-
-        e.terminal, e.direction = True, direction
-        return e
-
-    out = np.empty((len(t), 2))
-    filled, t0, state, contact = 0, t[0], np.array([0.0, 0.0]), False
-    while filled < len(t):
-        sol = solve_ivp(
-            make(contact),
-            (t0, t[-1]),
-            state,
-            method="DOP853",
-            rtol=RTOL,
-            atol=ATOL,
-            events=[crossing(-1 if contact else 1)],
-            dense_output=True,
-        )
-        teval = t[filled:]
-        mask = teval <= sol.t[-1]
-        if mask.any():
-            out[filled : filled + mask.sum()] = sol.sol(teval[mask]).T
-        filled += int(mask.sum())
-        if sol.status != 1:
-            break
-        t0, state, contact = sol.t[-1], sol.y[:, -1].copy(), not contact
+    exits = {False: [(_crossing(gap, 1), True)], True: [(_crossing(gap, -1), False)]}
+    out = _piecewise(t, [0.0, 0.0], False, rhs_for, exits)
     force = np.where(out[:, 0] > gap, -k * (out[:, 0] - gap), 0.0)
     return out[:, 0], force
 
