@@ -1,12 +1,29 @@
 within RailCoSim;
-package SI "SI types used by RailCoSim (units per ISO 80000)"
+package SI "SI types used by RailCoSim (units per ISO 80000; Modelica unit syntax)"
   type Angle = Real(quantity = "Angle", unit = "rad");
   type AngularVelocity = Real(quantity = "AngularVelocity", unit = "rad/s");
+  type AngularAcceleration = Real(quantity = "AngularAcceleration", unit = "rad/s2");
   type Torque = Real(quantity = "Torque", unit = "N.m");
   type Inertia = Real(quantity = "MomentOfInertia", unit = "kg.m2", min = 0);
   type RotationalSpringConstant = Real(quantity = "RotationalSpringConstant", unit = "N.m/rad");
   type RotationalDampingConstant = Real(quantity = "RotationalDampingConstant", unit = "N.m.s/rad");
+  type Length = Real(quantity = "Length", unit = "m");
+  type Distance = Real(quantity = "Length", unit = "m", min = 0);
+  type Velocity = Real(quantity = "Velocity", unit = "m/s");
+  type Acceleration = Real(quantity = "Acceleration", unit = "m/s2");
+  type Mass = Real(quantity = "Mass", unit = "kg", min = 0);
+  type Force = Real(quantity = "Force", unit = "N");
+  type TranslationalSpringConstant = Real(quantity = "TranslationalSpringConstant", unit = "N/m");
+  type TranslationalDampingConstant = Real(quantity = "TranslationalDampingConstant", unit = "N.s/m");
+  type Curvature = Real(quantity = "Curvature", unit = "1/m");
   type Power = Real(quantity = "Power", unit = "W");
   type Energy = Real(quantity = "Energy", unit = "J");
   type Time = Real(quantity = "Time", unit = "s");
+  type Frequency = Real(quantity = "Frequency", unit = "Hz");
+  type Voltage = Real(quantity = "ElectricPotential", unit = "V");
+  type Current = Real(quantity = "ElectricCurrent", unit = "A");
+  type Resistance = Real(quantity = "Resistance", unit = "Ohm");
+  type Inductance = Real(quantity = "Inductance", unit = "H");
+  type Capacitance = Real(quantity = "Capacitance", unit = "F");
+  type MagneticFlux = Real(quantity = "MagneticFlux", unit = "Wb");
 end SI;
