@@ -36,6 +36,7 @@ initial equation
   der(machine.psi_rd) = 0;
   der(machine.psi_rq) = 0;
   der(foc.psi_r) = 0;
+  der(foc.psi_rq) = 0;
   der(foc.x_d) = 0;
   der(foc.x_q) = 0;
   der(dcLink.V_dc) = 0;
@@ -91,8 +92,8 @@ equation
   V_supply -- R_supply -- DCLink (C = 0.03 F) -- inverter DC current
   machine shaft -> Gearbox (ratio 1.8, eta) -> tau_wheel; omega_wheel (input) drives the shaft
 </pre>
-<p>One instance per motored axle. States (9): four machine flux linkages, the rotor-flux
-estimate, two current-PI integrators, the speed-PI integrator and the DC-link voltage. The
+<p>One instance per motored axle. States (10): four machine flux linkages, the controller's
+rotor-flux model (d and q), two current-PI integrators, the speed-PI integrator and the DC-link voltage. The
 machine model is written in the controller's rotor-flux frame (rotating at w_e = p w_m + w_sl),
 so no angle state is needed and all states are constant in steady state.</p>
 <h4>Rotor inertia</h4>

@@ -28,7 +28,8 @@ block FieldOrientedController "Indirect rotor-flux-oriented control: current ref
   output RailCoSim.SI.Voltage v_sd_ref "stator d-axis voltage reference to the inverter";
   output RailCoSim.SI.Voltage v_sq_ref "stator q-axis voltage reference to the inverter";
   output RailCoSim.SI.AngularVelocity w_e "electrical speed of the estimated rotor-flux frame (thesis eq. 3-46)";
-  output RailCoSim.SI.MagneticFlux psi_r(start = psi_ref) "estimated rotor flux (thesis eq. 3-43)";
+  output RailCoSim.SI.MagneticFlux psi_r(start = psi_ref) "estimated rotor flux, d component in the controller frame (thesis eq. 3-43 plus the rotation term)";
+  RailCoSim.SI.MagneticFlux psi_rq(start = 0) "estimated rotor flux, q component in the controller frame (zero when oriented)";
   output RailCoSim.SI.Current i_sd_ref "stator d-current reference (thesis eq. 3-44)";
   output RailCoSim.SI.Current i_sq_ref "stator q-current reference (thesis eq. 3-42)";
   output RailCoSim.SI.AngularVelocity w_sl "slip frequency (thesis eq. 3-45)";
@@ -39,14 +40,15 @@ block FieldOrientedController "Indirect rotor-flux-oriented control: current ref
 protected
   RailCoSim.SI.MagneticFlux psi_div "flux estimate bounded below, used as divisor";
 equation
-  der(psi_r) = (Lm_c*i_sd - psi_r)/Tr_c;
+  der(psi_r) = (Lm_c*i_sd - psi_r)/Tr_c + w_sl*psi_rq;
+  der(psi_rq) = (Lm_c*i_sq - psi_rq)/Tr_c - w_sl*psi_r;
   psi_div = max(psi_r, psi_min);
   i_sd_ref = psi_ref/Lm_c;
   i_sq_ref = min(i_max, max(-i_max, T_ref/(kT*psi_div)));
-  w_sl = Lm_c*i_sq_ref/(Tr_c*psi_div);
+  w_sl = Lm_c*i_sq/(Tr_c*psi_div);
   w_e = p_c*w_m + w_sl;
-  v_sd_ff = -w_e*sigmaLs_c*i_sq - Lm_c/(Lr_c*Tr_c)*psi_r;
-  v_sq_ff = w_e*sigmaLs_c*i_sd + p_c*w_m*Lm_c/Lr_c*psi_r;
+  v_sd_ff = -w_e*sigmaLs_c*i_sq - Lm_c/Lr_c*(p_c*w_m*psi_rq + psi_r/Tr_c);
+  v_sq_ff = w_e*sigmaLs_c*i_sd + Lm_c/Lr_c*(p_c*w_m*psi_r - psi_rq/Tr_c);
   v_sd_ref = Kp_i*(i_sd_ref - i_sd) + x_d + v_sd_ff;
   v_sq_ref = Kp_i*(i_sq_ref - i_sq) + x_q + v_sq_ff;
   der(x_d) = Ki_i*(i_sd_ref - i_sd) + (v_sd - v_sd_ref)/T_aw;
@@ -64,12 +66,28 @@ equation
 </pre>
 <p>The controller frame is the integral of <code>w_e</code>; the machine model is written in the
 same frame, so the angle itself is not needed. With exact machine parameters the actual rotor
-flux aligns with d and the steady-state torque equals the reference exactly. The estimate
-psi_r uses the measured d current.</p>
+flux aligns with d and the steady-state torque equals the reference exactly.</p>
+<p><b>Flux model.</b> Eq. 3-43 is the d component of the rotor equation only under perfect
+orientation. The controller integrates the full current model in its own frame from the
+measured currents,</p>
+<pre>  Tr d(psi_r)/dt = Lm*i_s - psi_r - j*w_sl*Tr*psi_r   (both components psi_r, psi_rq)</pre>
+<p>which with exact parameters reproduces the machine's rotor flux, including the transient
+q component. A first version used only eq. 3-43 and fed back psi_rq = 0: the unmodelled
+back-EMF p*w_m*(Lm/Lr)*psi_rq (about 36 V for psi_rq = 0.08 Wb) disturbed the current loops,
+and in regenerative braking at 60 m/s the flux-orientation oscillation at the slip
+frequency (lightly damped, 1/Tr = 0.54 1/s) grew through the speed loop. With the full model
+in the feed-forward the current plant is exactly first order, and a step of i_sq* with the
+matching slip step leaves the oriented flux undisturbed.</p>
+<p><b>Slip from the measured current.</b> Eq. 3-45 is evaluated with the measured i_sq instead
+of i_sq* (equal in steady state). Then the q component of the flux model obeys
+Tr d(psi_rq)/dt = -psi_rq: the frame stays locked to the modelled rotor flux while the current
+loop settles. With i_sq* the 3 ms current-loop lag rotated the frame against the flux and
+the flux dropped by 2.5 % after a torque step, recovering only with Tr = 1.9 s.</p>
 <h4>Current regulators</h4>
 <p>With psi_s = sigma*Ls*i_s + (Lm/Lr)*psi_r and the rotor equation above the stator equation
 becomes</p>
 <pre>  v_s = Rsig i_s + sigma Ls di_s/dt + j w_e sigma Ls i_s + (Lm/Lr)(j p w_m - 1/Tr) psi_r</pre>
+<p>(psi_r complex: psi_r + j*psi_rq).</p>
 <p>with Rsig = Rs + Rr (Lm/Lr)^2. The cross-coupling and back-EMF terms are fed forward
 (<code>v_sd_ff</code>, <code>v_sq_ff</code>), leaving the first-order plant
 1/(Rsig + sigma Ls s), which PI regulators with Kp = sigma*Ls*w_c and Ki = Rsig*w_c turn into a
