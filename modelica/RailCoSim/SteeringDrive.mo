@@ -8,10 +8,11 @@ model SteeringDrive "Wheelset active-steering actuator (one wheelset): pure-roll
   parameter RailCoSim.SI.Length y_ref_max(min = 0) = 0.00923 "limit of |y_ref| (flange clearance delta, thesis Table A-1)";
   // Position and angle loops
   parameter RailCoSim.SI.Velocity V_nom(min = 0.1) = 30 "design forward speed for the position gain (thesis matrix case R = 500 m, 125 mm cant deficiency: about 30 m/s)";
-  parameter RailCoSim.Steering.Units.AngularFrequency omega_pos(min = 0) = 6 "crossover of the lateral position loop at V_nom (sizing: about 1/7 of the angle loop, see documentation)";
-  parameter RailCoSim.SI.Time Ti_pos(min = 1e-6) = 1.0 "integral time of the position loop (sizing: PI zero at 1 rad/s, below the crossover)";
+  parameter RailCoSim.Steering.Units.AngularFrequency omega_pos(min = 0) = 7.5 "crossover k_pos*V of the lateral position loop at V_nom (sizing: linear closed-loop analysis, see documentation)";
+  parameter RailCoSim.SI.Time Ti_pos(min = 1e-6) = 0.5 "integral time of the position loop (sizing: PI zero at 2 rad/s, below the crossover)";
+  parameter Real b_pos(min = 0, max = 1, unit = "1") = 0.6 "set-point weight of the position loop (sizing: overshoot below 7 % for V = 20..60 m/s)";
   parameter RailCoSim.SI.Angle psi_ref_max(min = 0) = 0.01 "limit of the relative yaw-angle reference (4 times the radial-steering angle 1.28 m/500 m)";
-  parameter RailCoSim.Steering.Units.RateGain k_angle(min = 0) = 40 "angle loop gain, its bandwidth (sizing: 1/25 of the current loop)";
+  parameter RailCoSim.Steering.Units.RateGain k_angle(min = 0) = 100 "angle loop gain (sizing: 1/10 of the current loop bandwidth)";
   parameter RailCoSim.SI.AngularVelocity w_ref_max(min = 0) = 0.0785 "limit of the relative yaw-rate reference (rated wheelset yaw rate, thesis eq. 4-10)";
   // Speed loop
   parameter RailCoSim.SI.RotationalDampingConstant k_speed(min = 0) = 2e5 "speed loop proportional gain at the wheelset (sizing: below the creep yaw damping 2*f33*a^2/V = 0.28 MN.m.s/rad at 60 m/s)";
@@ -64,7 +65,7 @@ model SteeringDrive "Wheelset active-steering actuator (one wheelset): pure-roll
 
   Real en(unit = "1") "enable state: 1 when enable > 0.5, else 0";
   RailCoSim.Steering.ReferenceGenerator reference(conicity = lambda, rollingRadius = r0, halfGauge = a, yLimit = y_ref_max, strategyCode = strategy) "pure-rolling position reference";
-  RailCoSim.Steering.PositionController positionLoop(kPos = k_pos, TiPos = Ti_pos, psiLimit = psi_ref_max, TawPos = 10*Ti_pos*0.01, TtrackPos = T_reset) "lateral position loop";
+  RailCoSim.Steering.PositionController positionLoop(kPos = k_pos, TiPos = Ti_pos, bSet = b_pos, psiLimit = psi_ref_max, TawPos = 0.2*Ti_pos, TtrackPos = T_reset) "lateral position loop";
   RailCoSim.Steering.AngleController angleLoop(kAngle = k_angle, wLimit = w_ref_max) "relative yaw-angle loop";
   RailCoSim.Steering.SpeedController speedLoop(kSpeed = k_speed, TiSpeed = Ti_speed, tauLimit = tau_max, TawSpeed = 0.4*Ti_speed, TresetSpeed = T_reset) "relative yaw-rate loop";
   RailCoSim.Steering.CurrentController currentLoop(gearRatio = ratio_gear, nPolePairs = p, psiCtrl = psi_m, LdCtrl = L_d, LqCtrl = L_q, RCtrl = R_s, omegaCurrent = omega_cur, vLimit = V_dc/sqrt(3), TresetCurrent = T_reset) "torque-to-current and dq current control";
@@ -80,7 +81,8 @@ equation
   // reference and position loop
   reference.kappa_track = kappa;
   y_ref = reference.y_star;
-  positionLoop.e_y = y_ref - y_w;
+  positionLoop.y_set = y_ref;
+  positionLoop.y_meas = y_w;
   positionLoop.psi_meas = psi_rel;
   positionLoop.on = en;
   psi_ref = positionLoop.psi_ref;
