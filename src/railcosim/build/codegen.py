@@ -2,7 +2,7 @@
 
 The generated C follows ``runtime/CONTRACT.md``: ``model_data.h`` holds sizes,
 names and start values; ``model_casadi.c`` holds the CasADi functions
-``rcs_param``, ``rcs_start``, ``rcs_init``, ``rcs_ode`` and ``rcs_jac``.
+``rcs_param``, ``rcs_start``, ``rcs_init``, ``rcs_ode`` and ``rcs_jvp``.
 """
 
 from __future__ import annotations
@@ -218,19 +218,28 @@ def generate(fm: FlatModel) -> Generated:
     else:
         f_ode, zchain = _ode_with_newton(fm, sol, knowns, z_syms, indicator_idx, n_unk)
 
-    # ---------------------------------------------------------------- jacobian d[dx;w]/d[x;u]
+    # ---------------------------------------------------------------- directional derivative
+    # rcs_jvp: forward-mode product d[dx; w]/d[x; u] * [seed_x; seed_u] (one pass, no dense
+    # Jacobian: its size would grow with (states + algebraics) * (states + inputs)).
     X = ca.MX.sym("x", x.shape)
     U = ca.MX.sym("u", u.shape)
     P, PC, T, SW, ZG = (
         ca.MX.sym(n, e.shape) for n, e in (("p", p), ("pc", pc), ("t", t), ("sw", sw), ("zg", zg))
     )
+    SX_seed, SU_seed = ca.MX.sym("seed_x", x.shape), ca.MX.sym("seed_u", u.shape)
     out = f_ode(X, U, P, PC, T, SW, ZG)
-    J = ca.densify(ca.jacobian(ca.vertcat(out[0], out[1]), ca.vertcat(X, U)))
-    f_jac = ca.Function(
-        "rcs_jac", [X, U, P, PC, T, SW, ZG], [J], ["x", "u", "p", "pc", "t", "sw", "zg"], ["J"]
+    known = ca.vertcat(X, U)
+    jv = ca.jtimes(ca.vertcat(out[0], out[1]), known, ca.vertcat(SX_seed, SU_seed))
+    nx_ = fm_nx(fm)
+    f_jvp = ca.Function(
+        "rcs_jvp",
+        [X, U, P, PC, T, SW, ZG, SX_seed, SU_seed],
+        [ca.densify(jv[:nx_]), ca.densify(jv[nx_:])],
+        ["x", "u", "p", "pc", "t", "sw", "zg", "seed_x", "seed_u"],
+        ["d_dx", "d_w"],
     )
     if not nl:
-        f_jac = f_jac.expand()
+        f_jvp = f_jvp.expand()
 
     # ---------------------------------------------------------------- start values
     start_x = []
@@ -272,7 +281,7 @@ def generate(fm: FlatModel) -> Generated:
         "rcs_start": f_start,
         "rcs_init": f_init,
         "rcs_ode": f_ode,
-        "rcs_jac": f_jac,
+        "rcs_jvp": f_jvp,
     }
     return Generated(
         layout=layout,

@@ -277,6 +277,7 @@ def flatten_model(
     wa.rewrite_reductions(tree)
     causality = wa.top_level_causality(tree, model_name)
     descriptions = wa.declared_descriptions(tree, model_name)
+    dimensions = wa.declared_dimensions(tree, model_name)
     original = wa._find_class(tree, model_name)
     if original is None:
         raise BuildError(
@@ -293,7 +294,14 @@ def flatten_model(
         raise BuildError(f"model '{model_name}': flattening failed: {exc}") from exc
     wa.sanitize_function_names(flat_tree)
     flat = flat_tree.classes[model_name]
+    wa.rename_builtins(flat)
+    for cls in flat_tree.classes.values():
+        if cls.type == "function":
+            for node in wa.walk(cls.statements):
+                if isinstance(node, ast.Expression) and node.operator in wa.BUILTIN_NAMES:
+                    node.operator = wa.BUILTIN_NAMES[node.operator]
     wa.restore_causality(flat, causality)
+    wa.restore_dimensions(flat, dimensions)
     where = f"model '{model_name}'"
     flat.equations = _unroll(flat.equations, flat, where)
     flat.initial_equations = _unroll(flat.initial_equations, flat, where)

@@ -13,11 +13,13 @@ shows the defect on plain pymoca and the fix (or clear rejection) here.
    variable filled by a for-equation: ``_sum3[i - a + 1] = expr`` and
    ``sum(_sum3)``, which pymoca handles.
 3. **Declarations of derived types** -- pymoca drops the ``input``/``output``
-   prefix and the description string of a declaration whose type is a
-   derived type (``input SI.Torque tau "drive torque"``), so the input
-   silently becomes an unknown. :func:`top_level_causality` and
-   :func:`declared_descriptions` read them before flattening;
-   :func:`restore_causality` and :func:`restore_descriptions` put them back.
+   prefix, the description string and the array dimensions of a declaration
+   whose type is a derived type (``input SI.Torque tau[4] "drive torque"``),
+   so an input silently becomes an unknown and an array a scalar.
+   :func:`top_level_causality` and :func:`declared_descriptions` /
+   :func:`declared_dimensions` read them before flattening;
+   :func:`restore_causality`, :func:`restore_descriptions` and
+   :func:`restore_dimensions` put them back.
 4. **Arrays of components** -- pymoca flattens ``W ws[4]`` into vector
    symbols ``ws.y`` (one dimension list per name segment) and keeps the
    component's equations in vector form, which its CasADi generator then
@@ -25,7 +27,11 @@ shows the defect on plain pymoca and the fix (or clear rejection) here.
    per-element events. :func:`expand_component_arrays` replaces every
    component-array symbol by scalar element symbols ``ws[1].y`` ... and every
    equation by its per-element copies.
-5. **Modifier scope** -- pymoca resolves names in the right-hand side of a
+5. **Built-in function names** -- pymoca maps Modelica built-ins to CasADi
+   methods by name, so ``atan``, ``asin``, ``acos``, ``atan2`` (CasADi:
+   ``arctan`` ...) fail with "Unknown function". :func:`rename_builtins`
+   renames them in the flat equations.
+6. **Modifier scope** -- pymoca resolves names in the right-hand side of a
    modification in the scope of the *modified* component instead of the
    enclosing class, so ``C c(p = p)`` binds ``c.p`` to itself and
    ``C c(q = 2*p)`` uses ``c.p``. Silently wrong; :func:`check_modifier_scope`
@@ -400,6 +406,61 @@ def declared_descriptions(tree: ast.Tree, model_name: str) -> dict[str, str]:
     return out
 
 
+def _has_dims(dims) -> bool:
+    return any(not (isinstance(d, ast.Primary) and d.value is None) for row in dims for d in row)
+
+
+def _prefixed(node, prefix: str):
+    """Copy of a dimension expression with component references prefixed (scope of a component)."""
+    if isinstance(node, ast.ComponentRef):
+        new = copy.deepcopy(node)
+        new.name = prefix + new.name if prefix else new.name
+        return new
+    if isinstance(node, list):
+        return [_prefixed(x, prefix) for x in node]
+    if isinstance(node, ast.Expression):
+        new = copy.copy(node)
+        new.operands = [_prefixed(o, prefix) for o in node.operands]
+        return new
+    return copy.deepcopy(node)
+
+
+def declared_dimensions(tree: ast.Tree, model_name: str) -> dict[str, list]:
+    """Array dimensions of every declaration in the instance tree, by flat name."""
+    out: dict[str, list] = {}
+    root = _find_class(tree, model_name)
+
+    def visit(cls: ast.Class, prefix: str, depth: int) -> None:
+        if depth > 32:
+            return
+        for c in _class_and_bases(cls, tree):
+            for sym in c.symbols.values():
+                name = prefix + sym.name
+                if _has_dims(sym.dimensions):
+                    out.setdefault(name, _prefixed(sym.dimensions, prefix))
+                typed = isinstance(sym.type, ast.ComponentRef)
+                sub = _lookup_class(sym.type, c, tree) if typed else None
+                if sub is not None and sub.type in _COMPOSITE:
+                    visit(sub, name + ".", depth + 1)
+
+    if root is not None:
+        visit(root, "", 0)
+    return out
+
+
+def restore_dimensions(flat: ast.Class, dims: dict[str, list]) -> list[str]:
+    """Give scalarised derived-type arrays back their dimensions (last name segment)."""
+    fixed = []
+    for name, sym in flat.symbols.items():
+        declared = dims.get(name)
+        if declared is None or _has_dims(sym.dimensions[-1:]):
+            continue
+        if len(sym.dimensions) == 1:
+            sym.dimensions = declared
+            fixed.append(name)
+    return fixed
+
+
 _SUBSCRIPTS = re.compile(r"\[[^\]]*\]")
 
 
@@ -475,10 +536,23 @@ def _element_names(name: str, shape: list[int], seg_has_dim: list[bool]) -> list
     return out
 
 
-def _pick(value, k: int, n: int):
-    """Element k of a per-element binding (Array of length n), else the binding itself."""
+def _pick_element(value, k: int, n: int, flat: ast.Class):
+    """Element k of a per-element binding of an array of n components.
+
+    ``m = {1, 2, 3, 4}`` gives the k-th literal; ``y0 = y_w0`` with a vector
+    ``y_w0[n]`` gives ``y_w0[k]``; anything else (``each`` modifiers) is shared.
+    """
     if isinstance(value, ast.Array) and len(value.values) == n:
         return copy.deepcopy(value.values[k])
+    if (
+        isinstance(value, ast.ComponentRef)
+        and not value.child
+        and value.indices in ([[None]], [])
+        and value.name in flat.symbols
+    ):
+        dims = flat.symbols[value.name].dimensions
+        if len(dims) == 1 and len(dims[0]) == 1 and _literal_int(dims[0][0]) == n:
+            return ast.ComponentRef(name=value.name, indices=[[ast.Primary(value=k + 1)]])
     return copy.deepcopy(value)
 
 
@@ -503,11 +577,10 @@ def expand_component_arrays(flat: ast.Class) -> int:
             el.name = ename
             el.dimensions = [copy.deepcopy(sym.dimensions[-1])]
             for attr in ("value", "start", "min", "max", "nominal", "fixed"):
-                setattr(el, attr, _pick(getattr(sym, attr), k, n))
+                setattr(el, attr, _pick_element(getattr(sym, attr), k, n, flat))
             new_symbols[ename] = el
     if not arrays:
         return 0
-    flat.symbols = type(flat.symbols)(new_symbols)
 
     def element_ref(ref: ast.ComponentRef, combo: tuple | None) -> ast.ComponentRef:
         shape, elements = arrays[ref.name]
@@ -555,6 +628,16 @@ def expand_component_arrays(flat: ast.Class) -> int:
             return new
         return node
 
+    # attributes of the element symbols may refer to other component-array symbols
+    for _shape, elements in arrays.values():
+        for combo, ename in elements:
+            el = new_symbols[ename]
+            for attr in ("value", "start", "min", "max", "nominal", "fixed"):
+                val = getattr(el, attr)
+                if isinstance(val, (ast.ComponentRef, ast.Expression, ast.Array)):
+                    setattr(el, attr, rewrite(val, combo))
+    flat.symbols = type(flat.symbols)(new_symbols)
+
     def expand(equations: list) -> list:
         out = []
         for eq in equations:
@@ -576,7 +659,26 @@ class _Vectorized(Exception):
         self.name = name
 
 
-# --------------------------------------------------------------------------- 5. modifier scope
+# --------------------------------------------------------------------------- 5. built-ins
+
+BUILTIN_NAMES = {"atan": "arctan", "asin": "arcsin", "acos": "arccos", "atan2": "arctan2"}
+
+
+def rename_builtins(flat: ast.Class) -> int:
+    """Rename Modelica built-in functions to the CasADi method names pymoca looks up."""
+    count = 0
+    for section in (flat.equations, flat.initial_equations, list(flat.symbols.values())):
+        for node in walk(section):
+            if isinstance(node, ast.Expression):
+                op = node.operator
+                name = op.name if isinstance(op, ast.ComponentRef) and not op.child else op
+                if isinstance(name, str) and name in BUILTIN_NAMES:
+                    node.operator = BUILTIN_NAMES[name]
+                    count += 1
+    return count
+
+
+# --------------------------------------------------------------------------- 6. modifier scope
 
 
 def _class_element_names(cls: ast.Class, tree: ast.Tree, seen: set[int] | None = None) -> set[str]:

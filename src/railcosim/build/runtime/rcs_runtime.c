@@ -4,7 +4,7 @@
  * This file is compiled as part of ONE translation unit together with the
  * generated "model_data.h" (sizes, tables, start values) and the CasADi
  * generated "model_casadi.c" (functions rcs_param, rcs_start, rcs_init,
- * rcs_ode, rcs_jac).  See CONTRACT.md in this directory for the interface.
+ * rcs_ode, rcs_jvp).  See CONTRACT.md in this directory for the interface.
  *
  *     <modelIdentifier>.c:
  *         #include "model_data.h"
@@ -62,7 +62,8 @@
 #define RCS_NZ1 RCS_N1(RCS_NZ)
 #define RCS_NG1 RCS_N1(RCS_NG)
 #define RCS_NV1 RCS_N1(RCS_NV)
-#define RCS_NJ1 RCS_N1((RCS_NX + RCS_NW) * (RCS_NX + RCS_NU))
+/* directional-derivative workspace: seeds of x and u, then d(dx), d(w) */
+#define RCS_NJ1 RCS_N1(2 * RCS_NX + RCS_NU + RCS_NW)
 
 /* negative array size = compile error when the generated tables are inconsistent */
 typedef char rcs_check_nv[(RCS_NV == 2 * RCS_NX + RCS_NW + RCS_NU + RCS_NP + RCS_NPC) ? 1 : -1];
@@ -1083,7 +1084,7 @@ RCS_API fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType,
         a1 = r1 = iw1 = w1 = 0;
         if (rcs_ode_work(&a1, &r1, &iw1, &w1) == 0) rcs_max_work(&sa, &sr, &siw, &sw, a1, r1, iw1, w1);
         a1 = r1 = iw1 = w1 = 0;
-        if (rcs_jac_work(&a1, &r1, &iw1, &w1) == 0) rcs_max_work(&sa, &sr, &siw, &sw, a1, r1, iw1, w1);
+        if (rcs_jvp_work(&a1, &r1, &iw1, &w1) == 0) rcs_max_work(&sa, &sr, &siw, &sw, a1, r1, iw1, w1);
     }
     I->arg = (const casadi_real**)I->alloc_mem((size_t)sa, sizeof(casadi_real*));
     I->res = (casadi_real**)I->alloc_mem((size_t)sr, sizeof(casadi_real*));
@@ -1660,7 +1661,6 @@ RCS_API fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,
 {
     rcs_inst_t* I = rcs_get(c);
     rcs_dyn_t* d;
-    const size_t nrow = (size_t)(RCS_NX + RCS_NW);
     size_t i, k;
     double tt;
     if (I == NULL) return fmi2Error;
@@ -1701,21 +1701,32 @@ RCS_API fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,
     I->arg[4] = &tt;
     I->arg[5] = d->sw;
     I->arg[6] = d->zg;
-    I->res[0] = I->jac;
-    if (rcs_jac(I->arg, I->res, I->iw, I->cw, 0) != 0) {
-        RCS_ERR(I, "fmi2GetDirectionalDerivative: evaluation of rcs_jac failed at t=%.17g", d->time);
-        return fmi2Error;
-    }
-    for (i = 0; i < nUnknown; i++) {
-        size_t row = (size_t)vUnknown_ref[i] - (size_t)RCS_OFF_DX; /* dx: 0..NX-1, w: NX.. */
-        double s = 0.0;
+    /* one forward-mode directional derivative: seed = dvKnown at the known slots */
+    {
+        double* seed_x = I->jac;
+        double* seed_u = seed_x + RCS_NX;
+        double* out = seed_u + RCS_NU;
+        memset(I->jac, 0, sizeof(double) * (size_t)RCS_NJ1);
         for (k = 0; k < nKnown; k++) {
             size_t r = (size_t)vKnown_ref[k];
-            size_t col = rcs_vr_in(vKnown_ref[k], RCS_OFF_X, RCS_NX)
-                             ? r : (size_t)RCS_NX + (r - (size_t)RCS_OFF_U);
-            s += I->jac[row + nrow * col] * dvKnown[k];
+            if (rcs_vr_in(vKnown_ref[k], RCS_OFF_X, RCS_NX))
+                seed_x[r] += dvKnown[k];
+            else
+                seed_u[r - (size_t)RCS_OFF_U] += dvKnown[k];
         }
-        dvUnknown[i] = s;
+        I->arg[7] = seed_x;
+        I->arg[8] = seed_u;
+        I->res[0] = out;
+        I->res[1] = out + RCS_NX;
+        if (rcs_jvp(I->arg, I->res, I->iw, I->cw, 0) != 0) {
+            RCS_ERR(I, "fmi2GetDirectionalDerivative: evaluation of rcs_jvp failed at t=%.17g",
+                    d->time);
+            return fmi2Error;
+        }
+        for (i = 0; i < nUnknown; i++) {
+            size_t row = (size_t)vUnknown_ref[i] - (size_t)RCS_OFF_DX; /* dx: 0..NX-1, w: NX.. */
+            dvUnknown[i] = out[row];
+        }
     }
     return fmi2OK;
 }

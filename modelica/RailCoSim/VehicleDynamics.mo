@@ -1,0 +1,326 @@
+within RailCoSim;
+model VehicleDynamics "Rail vehicle: car body, two bogie frames, four solid-axle wheelsets on a curved, canted track (FMU interface of SPEC §4)"
+  // ---------------------------------------------------------------- parameters (table A-1 unless noted)
+  parameter Real lambda = 0.15 "equivalent wheel conicity (table A-1: 0.15 or 0.08)";
+  parameter Real mu = 0.15 "coefficient of friction (table A-1)";
+  parameter RailCoSim.SI.Velocity v0 = 31.4 "initial vehicle speed";
+  parameter RailCoSim.SI.Length a = 0.7465 "half distance between the contact points (half track gauge, table A-1)";
+  parameter RailCoSim.SI.Length r0 = 0.4575 "nominal rolling radius (table A-1)";
+  parameter RailCoSim.SI.Length delta = 0.00923 "flange clearance (table A-1)";
+  parameter RailCoSim.SI.Length b1 = 0.978 "half lateral spacing of the primary longitudinal springs (table A-1)";
+  parameter RailCoSim.SI.Length b2 = 1.21 "half lateral spacing of the secondary longitudinal springs and yaw dampers (table A-1)";
+  parameter RailCoSim.SI.Length L1 = 1.28 "half wheelbase of the bogie (table A-1)";
+  parameter RailCoSim.SI.Length Lc = 9 "half distance between the bogie centres (table A-1)";
+  parameter RailCoSim.SI.Mass m_c = 34000 "car body mass (table A-1)";
+  parameter RailCoSim.SI.Mass m_b = 3000 "bogie frame mass (table A-1)";
+  parameter RailCoSim.SI.Mass m_w = 1400 "wheelset mass (table A-1)";
+  parameter RailCoSim.SI.Inertia I_cz = 2.086e6 "car body yaw inertia (table A-1 prints 2086e6, read as 2.086e6 kg.m2: a 34 t body of ~22 m has m L^2/12 = 1.4e6)";
+  parameter RailCoSim.SI.Inertia I_bz = 3160 "bogie frame yaw inertia (table A-1)";
+  parameter RailCoSim.SI.Inertia I_wz = 915 "wheelset yaw inertia (table A-1)";
+  parameter RailCoSim.SI.Inertia I_wy = 140 "wheelset spin inertia (table A-1)";
+  parameter RailCoSim.SI.Inertia J_drive = 6.804 "inertia of the traction drive referred to the axle: gear ratio^2 * rotor inertia = 1.8^2 * 2.1 (table 3-2, eq. 3-11)";
+  parameter RailCoSim.SI.Force f11 = 10.2e6 "lateral creep coefficient at the static wheel load (table A-1)";
+  parameter RailCoSim.SI.Force f33 = 15e6 "longitudinal creep coefficient at the static wheel load (table A-1)";
+  parameter RailCoSim.SI.TranslationalSpringConstant K_ry = 2.0e7 "lateral rail stiffness at flange contact (not in table A-1; typical 1e7..4e7 N/m)";
+  // primary and secondary suspension (not in table A-1: typical passenger-bogie values, see documentation)
+  parameter RailCoSim.SI.TranslationalSpringConstant k_px = 9.0e6 "primary longitudinal stiffness per axle box";
+  parameter RailCoSim.SI.TranslationalSpringConstant k_py = 4.0e6 "primary lateral stiffness per axle box";
+  parameter RailCoSim.SI.TranslationalDampingConstant c_px = 0 "primary longitudinal damping per axle box";
+  parameter RailCoSim.SI.TranslationalDampingConstant c_py = 0 "primary lateral damping per axle box";
+  parameter RailCoSim.SI.TranslationalSpringConstant k_sx = 0.15e6 "secondary longitudinal stiffness per side (air spring)";
+  parameter RailCoSim.SI.TranslationalSpringConstant k_sy = 0.15e6 "secondary lateral stiffness per side (air spring)";
+  parameter RailCoSim.SI.TranslationalDampingConstant c_sx = 2.5e5 "secondary yaw damper per side, at b2";
+  parameter RailCoSim.SI.TranslationalDampingConstant c_sy = 3.0e4 "secondary lateral damper per side";
+  // longitudinal resistance, Davis A + B v + C v^2 from eqs. 3-28, 3-29 (thesis units N, km/h)
+  parameter RailCoSim.SI.Force A_davis = 837 "Davis constant term (eq. 3-29)";
+  parameter Real B_davis(unit = "N.s/m") = 15.97 "Davis linear term: 4.437 N per km/h (eq. 3-29)";
+  parameter Real C_davis(unit = "N.s2/m2") = 0.928 "Davis quadratic (aerodynamic) term: 0.0716 N per (km/h)^2 (eq. 3-29)";
+  parameter RailCoSim.SI.Acceleration g_n = 9.81 "standard gravity";
+  parameter RailCoSim.SI.Length y_w0[4] = {0, 0, 0, 0} "initial lateral displacements of the wheelsets (tests)";
+  final parameter RailCoSim.SI.Mass M = m_c + 2*m_b + 4*m_w "translating mass of the vehicle";
+  final parameter RailCoSim.SI.Mass m_x = m_c/4 + m_b/2 + m_w "static mass carried by each wheelset (section 3.2.3)";
+
+  // ---------------------------------------------------------------- inputs (SPEC §4)
+  input RailCoSim.SI.Torque tau_drive[4](each start = 0) "traction torque on axle i, after the gearbox";
+  input RailCoSim.SI.Torque tau_steer[4](each start = 0) "yaw torque of the steering actuator on wheelset i (reaction on its bogie frame)";
+  input RailCoSim.SI.Curvature kappa_w[4](each start = 0) "track curvature under wheelset i (> 0: left-hand curve)";
+  input RailCoSim.SI.Curvature kappa_b[2](each start = 0) "track curvature under bogie j";
+  input RailCoSim.SI.Curvature kappa_c(start = 0) "track curvature under the car body";
+  input RailCoSim.SI.Angle phi_w[4](each start = 0) "cant angle under wheelset i (> 0: right rail higher)";
+  input RailCoSim.SI.Angle phi_b[2](each start = 0) "cant angle under bogie j";
+  input RailCoSim.SI.Angle phi_c(start = 0) "cant angle under the car body";
+  input RailCoSim.SI.Angle grade(start = 0) "track gradient (> 0: uphill)";
+  input RailCoSim.SI.Length y_irr[4](each start = 0) "lateral track alignment under wheelset i";
+
+  // ---------------------------------------------------------------- outputs (SPEC §4)
+  output RailCoSim.SI.Velocity v "vehicle speed along the track";
+  output RailCoSim.SI.Length s "distance travelled by the car body centre";
+  output RailCoSim.SI.AngularVelocity omega_w[4] "wheelset spin speeds";
+  output RailCoSim.SI.Length y_w[4] "wheelset lateral displacements w.r.t. the track centre line (> 0: left)";
+  output RailCoSim.SI.Angle psi_w[4] "wheelset yaw angles w.r.t. the track tangent";
+  output RailCoSim.SI.Velocity dy_w[4] "wheelset lateral velocities";
+  output RailCoSim.SI.AngularVelocity dpsi_w[4] "wheelset yaw rates";
+  output RailCoSim.SI.AngularVelocity dpsi_rel[4] "wheelset yaw rate relative to its bogie frame";
+  output RailCoSim.SI.Length y_b[2] "bogie lateral displacements";
+  output RailCoSim.SI.Angle psi_b[2] "bogie yaw angles";
+  output RailCoSim.SI.Length y_c "car body lateral displacement";
+  output RailCoSim.SI.Angle psi_c "car body yaw angle";
+  output Real xi_x_l[4] "longitudinal creepage, left wheel";
+  output Real xi_x_r[4] "longitudinal creepage, right wheel";
+  output Real xi_y_l[4] "lateral creepage, left wheel";
+  output Real xi_y_r[4] "lateral creepage, right wheel";
+  output RailCoSim.SI.Force Fx_l[4] "longitudinal creep force, left wheel";
+  output RailCoSim.SI.Force Fx_r[4] "longitudinal creep force, right wheel";
+  output RailCoSim.SI.Force Fy_l[4] "lateral creep force, left wheel";
+  output RailCoSim.SI.Force Fy_r[4] "lateral creep force, right wheel";
+  output RailCoSim.SI.Force F_flange[4] "flange contact force on wheelset i";
+  output RailCoSim.SI.Power P_contact[4] "power dissipated in the two contact patches of wheelset i (>= 0)";
+  output RailCoSim.SI.Force F_aero "aerodynamic resistance C v^2";
+  output RailCoSim.SI.Force F_mech "mechanical resistance A + B v";
+  output RailCoSim.SI.Force F_grade "grade resistance M g sin(grade)";
+  output RailCoSim.SI.Force F_trac "sum of the longitudinal contact forces (tractive effort)";
+  // energy balance of the vehicle (integrated inside the FMU)
+  output RailCoSim.SI.Power P_drive "power delivered by the drives at the axles";
+  output RailCoSim.SI.Power P_steer "power delivered by the steering actuators (wheelset minus bogie)";
+  output RailCoSim.SI.Power P_damp "power dissipated in the suspension dampers";
+  output RailCoSim.SI.Power P_resist "power against A + B v + C v^2 and grade";
+  output RailCoSim.SI.Power P_frame "power of the track-frame terms (centrifugal, cant, curve rotation, curvature change)";
+  RailCoSim.SI.Energy E_contact[4](each start = 0, each fixed = true) "energy dissipated in the contact patches of wheelset i";
+  RailCoSim.SI.Energy E_drive(start = 0, fixed = true) "work of the drives";
+  RailCoSim.SI.Energy E_steer(start = 0, fixed = true) "work of the steering actuators";
+  RailCoSim.SI.Energy E_damp(start = 0, fixed = true) "energy dissipated in the suspension dampers";
+  RailCoSim.SI.Energy E_resist(start = 0, fixed = true) "work against resistance and grade";
+  RailCoSim.SI.Energy E_frame(start = 0, fixed = true) "work of the track-frame terms";
+  RailCoSim.SI.Energy E_net "initial stored energy plus all work in minus all dissipation";
+  output RailCoSim.SI.Energy E_kin "kinetic energy: translation, spin, lateral and yaw motion";
+  output RailCoSim.SI.Energy E_pot "potential energy: suspension springs, gravitational stiffness, flange springs";
+  output RailCoSim.SI.Energy E_closure "energy closure error E_kin + E_pot - E_net (0 for a consistent model)";
+
+  // ---------------------------------------------------------------- components
+  RailCoSim.Vehicle.Wheelset ws[4](
+    each m = m_w, each I_z = I_wz, each I_spin = I_wy + J_drive, each half_gauge = a,
+    each r_nominal = r0, each conicity = lambda, each f11_ref = f11, each f33_ref = f33,
+    each mu_friction = mu, each N_ref = m_x*g_n/(2*cos(atan(lambda))), each m_load = m_x,
+    each K_rail = K_ry, each delta_f = delta, each g = g_n, y0 = y_w0, each omega0 = v0/r0)
+    "wheelsets 1..4 from the front";
+  RailCoSim.Vehicle.LateralBody bogie[2](each m = m_b, each I_z = I_bz, each g = g_n) "bogie frames (1 = leading)";
+  RailCoSim.Vehicle.LateralBody body(m = m_c, I_z = I_cz, g = g_n) "car body";
+  RailCoSim.Vehicle.SuspensionLink prim[4](
+    x = {L1, -L1, L1, -L1}, each k_y = 2*k_py, each c_y = 2*c_py,
+    each k_psi = 2*k_px*b1^2, each c_psi = 2*c_px*b1^2) "primary suspension: bogie (A) to wheelset (B)";
+  RailCoSim.Vehicle.SuspensionLink sec[2](
+    x = {Lc, -Lc}, each k_y = 2*k_sy, each c_y = 2*c_sy,
+    each k_psi = 2*k_sx*b2^2, each c_psi = 2*c_sx*b2^2) "secondary suspension: car body (A) to bogie (B)";
+  RailCoSim.Components.TorqueSource drive1 "drive torque on axle 1";
+  RailCoSim.Components.TorqueSource drive2 "drive torque on axle 2";
+  RailCoSim.Components.TorqueSource drive3 "drive torque on axle 3";
+  RailCoSim.Components.TorqueSource drive4 "drive torque on axle 4";
+
+  RailCoSim.SI.Length s_pos(start = 0, fixed = true) "distance travelled";
+  RailCoSim.SI.Velocity V(start = v0, fixed = true) "vehicle speed";
+  RailCoSim.SI.Acceleration dV "vehicle acceleration";
+  Real dkds_b[2](each unit = "1/m2") "curvature rate along the track at bogie j (from its wheelsets)";
+  Real dkds_c(unit = "1/m2") "curvature rate along the track at the car body (from the bogies)";
+initial equation
+  E_net = E_kin + E_pot;
+equation
+  // ---- drives (acausal rotational path to each axle)
+  drive1.tau = tau_drive[1];
+  drive2.tau = tau_drive[2];
+  drive3.tau = tau_drive[3];
+  drive4.tau = tau_drive[4];
+  connect(drive1.flange, ws[1].axle);
+  connect(drive2.flange, ws[2].axle);
+  connect(drive3.flange, ws[3].axle);
+  connect(drive4.flange, ws[4].axle);
+
+  // ---- longitudinal dynamics (3-12, 3-24; curving resistance emerges from the creep forces)
+  der(s_pos) = V;
+  dV = der(V);
+  M*der(V) = F_trac - F_aero - F_mech - F_grade;
+  F_trac = ws[1].F_X + ws[2].F_X + ws[3].F_X + ws[4].F_X;
+  F_aero = C_davis*V^2;
+  F_mech = A_davis + B_davis*V;
+  F_grade = M*g_n*sin(grade);
+
+  // ---- track-frame rates
+  dkds_b[1] = (kappa_w[1] - kappa_w[2])/(2*L1);
+  dkds_b[2] = (kappa_w[3] - kappa_w[4])/(2*L1);
+  dkds_c = (kappa_b[1] - kappa_b[2])/(2*Lc);
+
+  // ---- wheelsets
+  for i in 1:4 loop
+    ws[i].V = V;
+    ws[i].dV = dV;
+    ws[i].kappa = kappa_w[i];
+    ws[i].phi = phi_w[i];
+    ws[i].y_irr = y_irr[i];
+    ws[i].F_susp = prim[i].F_y;
+    ws[i].M_susp = prim[i].M_psi;
+    ws[i].tau_steer = tau_steer[i];
+  end for;
+  ws[1].dkappa_ds = dkds_b[1];
+  ws[2].dkappa_ds = dkds_b[1];
+  ws[3].dkappa_ds = dkds_b[2];
+  ws[4].dkappa_ds = dkds_b[2];
+
+  // ---- primary suspension links: A = bogie, B = wheelset
+  for i in 1:4 loop
+    prim[i].y_b = ws[i].y;
+    prim[i].v_b = ws[i].v;
+    prim[i].psi_b = ws[i].psi;
+    prim[i].w_b = ws[i].w;
+    prim[i].kappa_b = kappa_w[i];
+  end for;
+  prim[1].y_a = bogie[1].y;
+  prim[1].v_a = bogie[1].v;
+  prim[1].psi_a = bogie[1].psi;
+  prim[1].w_a = bogie[1].w;
+  prim[1].kappa_a = kappa_b[1];
+  prim[1].dkappa_dt = V*dkds_b[1];
+  prim[2].y_a = bogie[1].y;
+  prim[2].v_a = bogie[1].v;
+  prim[2].psi_a = bogie[1].psi;
+  prim[2].w_a = bogie[1].w;
+  prim[2].kappa_a = kappa_b[1];
+  prim[2].dkappa_dt = V*dkds_b[1];
+  prim[3].y_a = bogie[2].y;
+  prim[3].v_a = bogie[2].v;
+  prim[3].psi_a = bogie[2].psi;
+  prim[3].w_a = bogie[2].w;
+  prim[3].kappa_a = kappa_b[2];
+  prim[3].dkappa_dt = V*dkds_b[2];
+  prim[4].y_a = bogie[2].y;
+  prim[4].v_a = bogie[2].v;
+  prim[4].psi_a = bogie[2].psi;
+  prim[4].w_a = bogie[2].w;
+  prim[4].kappa_a = kappa_b[2];
+  prim[4].dkappa_dt = V*dkds_b[2];
+
+  // ---- secondary suspension links: A = car body, B = bogie
+  for j in 1:2 loop
+    sec[j].y_a = body.y;
+    sec[j].v_a = body.v;
+    sec[j].psi_a = body.psi;
+    sec[j].w_a = body.w;
+    sec[j].kappa_a = kappa_c;
+    sec[j].dkappa_dt = V*dkds_c;
+    sec[j].y_b = bogie[j].y;
+    sec[j].v_b = bogie[j].v;
+    sec[j].psi_b = bogie[j].psi;
+    sec[j].w_b = bogie[j].w;
+    sec[j].kappa_b = kappa_b[j];
+    bogie[j].V = V;
+    bogie[j].dV = dV;
+    bogie[j].kappa = kappa_b[j];
+    bogie[j].dkappa_ds = dkds_b[j];
+    bogie[j].phi = phi_b[j];
+  end for;
+  // bogie j carries wheelsets 2j-1 and 2j: primary reactions, actuator reactions, secondary link
+  bogie[1].F = prim[1].F_on_a + prim[2].F_on_a + sec[1].F_y;
+  bogie[1].M = prim[1].M_on_a + prim[2].M_on_a + sec[1].M_psi - tau_steer[1] - tau_steer[2];
+  bogie[2].F = prim[3].F_on_a + prim[4].F_on_a + sec[2].F_y;
+  bogie[2].M = prim[3].M_on_a + prim[4].M_on_a + sec[2].M_psi - tau_steer[3] - tau_steer[4];
+  body.V = V;
+  body.dV = dV;
+  body.kappa = kappa_c;
+  body.dkappa_ds = dkds_c;
+  body.phi = phi_c;
+  body.F = sec[1].F_on_a + sec[2].F_on_a;
+  body.M = sec[1].M_on_a + sec[2].M_on_a;
+
+  // ---- outputs
+  v = V;
+  s = s_pos;
+  for i in 1:4 loop
+    omega_w[i] = ws[i].omega;
+    y_w[i] = ws[i].y;
+    psi_w[i] = ws[i].psi;
+    dy_w[i] = ws[i].v;
+    dpsi_w[i] = ws[i].w;
+    xi_x_l[i] = ws[i].xi_x_l;
+    xi_x_r[i] = ws[i].xi_x_r;
+    xi_y_l[i] = ws[i].xi_y;
+    xi_y_r[i] = ws[i].xi_y;
+    Fx_l[i] = ws[i].Fx_l;
+    Fx_r[i] = ws[i].Fx_r;
+    Fy_l[i] = ws[i].Fy_l;
+    Fy_r[i] = ws[i].Fy_r;
+    F_flange[i] = ws[i].F_flange;
+    P_contact[i] = ws[i].P_contact;
+    der(E_contact[i]) = P_contact[i];
+  end for;
+  dpsi_rel[1] = ws[1].w - bogie[1].w;
+  dpsi_rel[2] = ws[2].w - bogie[1].w;
+  dpsi_rel[3] = ws[3].w - bogie[2].w;
+  dpsi_rel[4] = ws[4].w - bogie[2].w;
+  for j in 1:2 loop
+    y_b[j] = bogie[j].y;
+    psi_b[j] = bogie[j].psi;
+  end for;
+  y_c = body.y;
+  psi_c = body.psi;
+
+  // ---- energy balance
+  P_drive = tau_drive[1]*ws[1].omega + tau_drive[2]*ws[2].omega + tau_drive[3]*ws[3].omega + tau_drive[4]*ws[4].omega;
+  P_steer = tau_steer[1]*dpsi_rel[1] + tau_steer[2]*dpsi_rel[2] + tau_steer[3]*dpsi_rel[3] + tau_steer[4]*dpsi_rel[4];
+  P_damp = prim[1].P_damp + prim[2].P_damp + prim[3].P_damp + prim[4].P_damp + sec[1].P_damp + sec[2].P_damp;
+  P_resist = (F_aero + F_mech + F_grade)*V;
+  P_frame = ws[1].P_frame + ws[2].P_frame + ws[3].P_frame + ws[4].P_frame + bogie[1].P_frame + bogie[2].P_frame + body.P_frame
+    + prim[1].P_track + prim[2].P_track + prim[3].P_track + prim[4].P_track + sec[1].P_track + sec[2].P_track;
+  der(E_drive) = P_drive;
+  der(E_steer) = P_steer;
+  der(E_damp) = P_damp;
+  der(E_resist) = P_resist;
+  der(E_frame) = P_frame;
+  der(E_net) = P_drive + P_steer + P_frame - (P_contact[1] + P_contact[2] + P_contact[3] + P_contact[4]) - P_damp - P_resist;
+  E_kin = 0.5*M*V^2
+    + 0.5*(I_wy + J_drive)*(ws[1].omega^2 + ws[2].omega^2 + ws[3].omega^2 + ws[4].omega^2)
+    + 0.5*m_w*(ws[1].v^2 + ws[2].v^2 + ws[3].v^2 + ws[4].v^2)
+    + 0.5*I_wz*(ws[1].w^2 + ws[2].w^2 + ws[3].w^2 + ws[4].w^2)
+    + 0.5*m_b*(bogie[1].v^2 + bogie[2].v^2) + 0.5*I_bz*(bogie[1].w^2 + bogie[2].w^2)
+    + 0.5*m_c*body.v^2 + 0.5*I_cz*body.w^2;
+  E_pot = ws[1].E_pot + ws[2].E_pot + ws[3].E_pot + ws[4].E_pot
+    + prim[1].E_spring + prim[2].E_spring + prim[3].E_spring + prim[4].E_spring + sec[1].E_spring + sec[2].E_spring;
+  E_closure = E_kin + E_pot - E_net;
+  annotation(
+    experiment(StartTime = 0, StopTime = 5, Tolerance = 1e-6, Interval = 0.001),
+    Documentation(info = "<html>
+<p>Seven bodies (car body, bogie frames 1 (leading) and 2, wheelsets 1..4 from the front),
+each with lateral displacement and yaw relative to the track under it; wheelset spin;
+longitudinal motion. Wheelset <code>i</code> sits at <code>x = &plusmn;L1</code> in its bogie,
+bogie <code>j</code> at <code>x = &plusmn;Lc</code> in the car body. Axes and signs: see
+<a href=\"modelica://RailCoSim.Vehicle.Wheelset\">Wheelset</a>. The master samples the
+track at each body's position and feeds <code>kappa_*</code>, <code>phi_*</code>,
+<code>grade</code>, <code>y_irr</code>.</p>
+<h4>Equations</h4>
+<p>Wheelsets: eqs. 3-4, 3-5, 3-11 with the contact model of Wheelset. Bogies and car body
+(eqs. 3-6..3-9): <code>m dv/dt = &Sigma;F_susp + m (g sin phi - V^2 kappa cos phi)</code>,
+<code>I dw/dt = &Sigma;M_susp - &Sigma;tau_steer - I d(V kappa)/dt</code>; each body carries
+the in-plane gravity and centrifugal terms of its own mass only. The suspension deflections
+include the curved-track terms (<a href=\"modelica://RailCoSim.Vehicle.SuspensionLink\">SuspensionLink</a>):
+the radial yaw offset <code>&plusmn;L/R</code> of eq. 3-10 and the chord offset
+<code>kappa x^2/2</code>. Longitudinal: <code>M dV/dt = &Sigma;F_X - (A + B V + C V^2) - M g sin(grade)</code>
+(eqs. 3-12, 3-24, 3-28/3-29); no empirical curving resistance: the extra tractive effort
+needed in curves follows from the creep forces (<code>F_X</code> includes
+<code>-psi &Sigma;F_y</code>). The rotating masses are the wheelset spins with the drive
+inertia referred to the axle (<code>J_drive</code>, eq. 3-11), so no mass factor gamma is used.</p>
+<h4>Energy</h4>
+<p>The model integrates its own power balance:
+<code>d(E_kin + E_pot)/dt = P_drive + P_steer + P_frame - &Sigma;P_contact - P_damp - P_resist</code>.
+<code>E_closure</code> is the difference between the stored energy computed from the states
+and the integrated balance; it is zero (to integration accuracy) for consistent equations
+and is checked by the test suite. <code>P_frame</code> collects the work of the terms that
+come from measuring the bodies in the moving track frame (centrifugal and cant components,
+rotation of the frame with the curve, changing curvature).</p>
+<h4>Parameters not in table A-1</h4>
+<p>Suspension (per axle box / per side): primary <code>k_px = 9 MN/m</code>,
+<code>k_py = 4 MN/m</code> (stiff primary yaw of a conventional passenger bogie, yaw stiffness
+<code>2 k_px b1^2 = 17.2 MN.m/rad</code> per wheelset); secondary air springs
+<code>k_sx = k_sy = 0.15 MN/m</code>, lateral dampers <code>c_sy = 30 kN.s/m</code>, yaw
+dampers <code>c_sx = 250 kN.s/m</code> at <code>b2</code>. These are typical magnitudes for
+a 200 km/h passenger vehicle (cf. S. Iwnicki (ed.), Handbook of Railway Vehicle Dynamics,
+CRC 2006, and the Manchester benchmark vehicles); lateral rail stiffness
+<code>K_ry = 20 MN/m</code>. All are parameters.</p>
+</html>"));
+end VehicleDynamics;
