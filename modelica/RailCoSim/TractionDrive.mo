@@ -120,9 +120,12 @@ T_leak (1.9 s).</p>
 state the balance closes to the integrator accuracy.</p>
 <h4>Numerics</h4>
 <p>Fastest modes: DC link about -1630 1/s, current loops -300 1/s, stator transient
-oscillation at the slip frequency in this frame. No events (limits use min/max/abs). With
-DOPRI5 at tolerance 1e-6 and 1 ms communication steps the integrator takes about one step per
-communication step in steady state.</p>
+oscillation at the slip frequency in this frame. No events (limits use min/max/abs). Measured
+(tests/physics/test_traction.py, load steps of 3000 and 2500 N.m at the wheel): DOPRI5 at
+tolerance 1e-6 with 1 ms communication steps takes exactly one internal step per
+communication step, including the transients (9000 steps for 9 s), about 2 to 3 microseconds
+per doStep. With 10 ms communication steps it takes 5.4 internal steps per communication step
+(step size limited by the stability of the DC-link mode, h &lt; 3.3/1630 s).</p>
 <h4>Limits of validity</h4>
 <p>Constant rotor flux 0.9 Wb (no field weakening): above about 70 m/s at nominal torque
 the inverter voltage limit is reached and torque falls short of the reference. No iron loss,

@@ -270,6 +270,98 @@ def test_speed_held_while_regenerating(braking_run):
     assert err[-1] > 0  # overspeed on the droop line when braking
 
 
+def _gear_wheel_torque(t_shaft: float) -> float:
+    """Documented gear characteristic (w > 0): eta*ratio*T motoring, (2 - eta)*ratio*T braking."""
+    return RATIO * (ETA_GEAR if t_shaft >= 0 else 2 - ETA_GEAR) * t_shaft
+
+
+def test_four_drives_on_one_vehicle_share_load(drive_fmu):
+    """Four instances of the FMU drive one car through linear creep; wheel radii differ.
+
+    With pure integrators the four speed errors could not all vanish (the radii differ), so
+    the integrators would have no unique equilibrium. With the droop each drive has the static
+    characteristic T_em = K_dc*(w* - w_m); the co-simulation must settle on the unique
+    equilibrium of that characteristic, the gear, linear creep and the running resistance,
+    computed here independently with fsolve.
+    """
+    from scipy.optimize import fsolve
+
+    v_ref, f_res = 50.0, 20e3
+    radii = R0 * (1 + np.array([0.5e-3, -0.5e-3, 0.25e-3, -0.25e-3]))
+    k_creep = 2 * 15e6  # two wheels, f33 of table A-1 [N per unit creepage]
+    m_car = 34000 + 2 * 3000 + 4 * 1400
+    j_wheel = J_WHEELSET + RATIO**2 * J_MOTOR
+    w_ref_m = RATIO * v_ref / R0
+
+    md = read_model_description(drive_fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzip = extract(drive_fmu)
+    slaves = []
+    for i in range(4):
+        s = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=unzip,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=f"axle{i + 1}",
+        )
+        s.instantiate()
+        s.setupExperiment(tolerance=TOLERANCE, startTime=0.0)
+        s.setReal([vr["tau_wheel_init"]], [f_res * R0 / 4])
+        slaves.append(s)
+    v = v_ref
+    w = v_ref / radii
+    u_vr = [vr["omega_wheel"], vr["v_ref"]]
+    y_vr = [vr["tau_wheel"], vr["T_em"]]
+    n_sub = 10  # creep time constant J*v/(k*r^2) is about 1.2 ms: sub-step the mechanics
+    h = COMM_STEP / n_sub
+    t_end = 8.0
+    n = round(t_end / COMM_STEP)
+    err_max = 0.0
+    try:
+        for i, s in enumerate(slaves):
+            s.enterInitializationMode()
+            s.setReal(u_vr, [w[i], v_ref])
+            s.exitInitializationMode()
+        for k in range(n):
+            tau = np.empty(4)
+            for i, s in enumerate(slaves):
+                s.setReal(u_vr, [w[i], v_ref])
+                tau[i] = s.getReal(y_vr)[0]
+                s.doStep(k * COMM_STEP, COMM_STEP)
+            for _ in range(n_sub):
+                force = k_creep * (w * radii - v) / v
+                w = w + h * (tau - force * radii) / j_wheel
+                v = v + h * (force.sum() - f_res) / m_car
+            err_max = max(err_max, float(np.max(np.abs(w * R0 / v_ref - 1))))
+        tau = np.array([s.getReal(y_vr)[0] for s in slaves])
+        t_em = np.array([s.getReal(y_vr)[1] for s in slaves])
+        for s in slaves:
+            s.terminate()
+    finally:
+        for s in slaves:
+            s.freeInstance()
+
+    def residual(z):
+        ws, vv = z[:4], z[4]
+        t_em_ref = K_DROOP * (w_ref_m - RATIO * ws)
+        tau_ref = np.array(
+            [
+                _gear_wheel_torque(t - B_FRICTION * RATIO * wi)
+                for t, wi in zip(t_em_ref, ws, strict=True)
+            ]
+        )
+        f = k_creep * (ws * radii - vv) / vv
+        return np.r_[(tau_ref - f * radii) / 1e3, (f.sum() - f_res) / 1e3]
+
+    z = fsolve(residual, np.r_[v_ref / radii, v_ref], xtol=1e-12)
+    t_em_ref = K_DROOP * (w_ref_m - RATIO * z[:4])
+    assert err_max < 0.005
+    np.testing.assert_allclose(t_em, t_em_ref, rtol=0, atol=5e-3 * T_NOM)
+    assert tau.sum() == pytest.approx(f_res * R0, rel=0.01)  # radii within 0.05 % of r0
+    # all four drive (no axle brakes against the others) for these radius differences
+    assert (tau > 0).all()
+
+
 # --------------------------------------------------------------------------- 3. energy
 
 

@@ -37,6 +37,11 @@ static characteristic</p>
 Steady-state speed error: e = T/K_dc, i.e. 0.1 % of 3000 rpm (0.314 rad/s) at nominal torque,
 0.13 % of the speed reference at 60 m/s (236 rad/s motor speed), 0.2 % at 1.5*T_nom; inside the
 0.5 % requirement at every speed above 20 m/s for nominal torque.</p>
+<p>Load sharing (test <code>test_four_drives_on_one_vehicle_share_load</code>: four drives
+on one car, linear creep 2*f33, wheel radii r0*(1 + [0.5, -0.5, 0.25, -0.25]e-3), 20 kN
+running resistance at 50 m/s): with the droop the wheel forces settle at 7.8, 2.2, 6.4 and
+3.6 kN. Pure integrators would have to hold every wheel at exactly w*, which forces
+20, -10, 12.5 and -2.5 kN: two axles braking against the other two.</p>
 <p>Tuning: with J_design the open loop Kp/(J s) crosses over at w_s = 4 rad/s; Ti = 1 s
 places the PI zero at w_s/4. T_leak = (K_dc - Kp)/Ki = 1.9 s. The loop stays stable for a
 slipping wheelset (inertia about 45 kg.m2 at the motor: crossover 70 rad/s, still 4x below
