@@ -48,7 +48,7 @@ switching energy scales linearly with blocked voltage and commutated current:
 Defaults: a 1200 V / 25 A IGBT six-pack (typical data-sheet values
 <i>V</i><sub>ce0</sub> &asymp; 1 V, <i>r</i><sub>ce</sub> &asymp; 50 m&Omega;,
 <i>E</i><sub>on</sub> + <i>E</i><sub>off</sub> + <i>E</i><sub>rr</sub> &asymp; 3 mJ at 600 V / 25 A),
-10 kHz. At the rated point (&Icirc; = 12 A) this gives 34 W + 28 W, an inverter
+10 kHz. At the rated point (&Icirc; = 12 A) this gives 34 W + 27 W, an inverter
 efficiency of 98.9 %.</p>
 <p>The small regularisation <code>Ieps</code> keeps the amplitude differentiable at
 zero current and gives exactly <i>&Icirc;</i> = 0 there. Gates blocked
