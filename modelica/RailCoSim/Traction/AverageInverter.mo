@@ -22,14 +22,17 @@ block AverageInverter "Average-value two-level IGBT inverter: voltage limit from
   output RailCoSim.SI.Power P_cond "conduction loss of the six devices";
   output RailCoSim.SI.Power P_sw "switching loss of the six devices";
   output RailCoSim.SI.Voltage v_max "largest phase voltage amplitude available, m_max*V_dc/sqrt(3)";
-  output RailCoSim.Traction.Units.Ratio k_lim "voltage scaling by the limiter (1 = not limiting)";
+  output RailCoSim.Traction.Units.Ratio k_lim "|v| applied / |v| requested (1 = not limiting)";
+  RailCoSim.SI.Voltage v_sq_max "q-axis voltage left inside the limit circle";
   RailCoSim.SI.Current i_s "phase current amplitude";
   RailCoSim.SI.Current i_avg "rectified mean of a phase current 2/pi*i_s";
 equation
   v_max = m_max*V_dc/sqrt(3);
-  k_lim = min(1, v_max/max(sqrt(v_sd_ref^2 + v_sq_ref^2), v_small));
-  v_sd = k_lim*v_sd_ref;
-  v_sq = k_lim*v_sq_ref;
+  // d-axis (flux) priority: the flux keeps its voltage, q gets what is left of the circle
+  v_sd = max(-v_max, min(v_max, v_sd_ref));
+  v_sq_max = sqrt(max(v_max^2 - v_sd^2, 0));
+  v_sq = max(-v_sq_max, min(v_sq_max, v_sq_ref));
+  k_lim = sqrt(v_sd^2 + v_sq^2)/max(sqrt(v_sd_ref^2 + v_sq_ref^2), v_small);
   i_s = sqrt(i_sd^2 + i_sq^2);
   i_avg = 2/pi*i_s;
   P_cond = 3*(V_ce0*i_avg + r_on*i_s^2/2);
@@ -39,7 +42,11 @@ equation
   i_dc = (P_ac + P_loss)/V_dc;
   annotation(Documentation(info = "<html>
 <p>No PWM: the machine receives the fundamental of the modulated voltage, i.e. the reference,
-scaled down uniformly when its magnitude exceeds m_max*V_dc/sqrt(3).</p>
+limited to the circle |v| &lt;= m_max*V_dc/sqrt(3) with d-axis priority: v_sd is kept (limited
+to the circle radius) and v_sq is clipped to what remains. Uniform scaling of both components
+was tried first: at 75 m/s and 5 kN.m wheel load it let the flux collapse and the torque
+fell to 4 % of the reference; with d priority the flux is held and the torque is limited by
+the available q voltage.</p>
 <h4>Losses per phase leg with sinusoidal current of amplitude i_s</h4>
 <p>At every instant the phase current flows through exactly one device of its leg (upper or
 lower IGBT, or the antiparallel diode). With IGBT and diode modelled by the same threshold
