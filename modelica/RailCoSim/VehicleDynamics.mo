@@ -19,6 +19,7 @@ model VehicleDynamics "Rail vehicle: car body, two bogie frames, four solid-axle
   parameter RailCoSim.SI.Inertia I_wz = 915 "wheelset yaw inertia (table A-1)";
   parameter RailCoSim.SI.Inertia I_wy = 140 "wheelset spin inertia (table A-1)";
   parameter RailCoSim.SI.Inertia J_drive = 6.804 "inertia of the traction drive referred to the axle: gear ratio^2 * rotor inertia = 1.8^2 * 2.1 (table 3-2, eq. 3-11)";
+  parameter RailCoSim.SI.Inertia J_steer = 0 "inertia of a steering actuator referred to the wheelset yaw relative to its bogie (SteeringDrive.J_reflected = 200^2 J_rotor; 0 = no actuator fitted)";
   parameter RailCoSim.SI.Force f11 = 10.2e6 "lateral creep coefficient at the static wheel load (table A-1)";
   parameter RailCoSim.SI.Force f33 = 15e6 "longitudinal creep coefficient at the static wheel load (table A-1)";
   parameter RailCoSim.SI.TranslationalSpringConstant K_ry = 2.0e7 "lateral rail stiffness at flange contact (not in table A-1; typical 1e7..4e7 N/m)";
@@ -121,6 +122,7 @@ model VehicleDynamics "Rail vehicle: car body, two bogie frames, four solid-axle
   RailCoSim.SI.Acceleration dV "vehicle acceleration";
   Real dkds_b[2](each unit = "1/m2") "curvature rate along the track at bogie j (from its wheelsets)";
   Real dkds_c(unit = "1/m2") "curvature rate along the track at the car body (from the bogies)";
+  RailCoSim.SI.AngularAcceleration ddpsi_rel[4] "yaw acceleration of wheelset i relative to its bogie";
 initial equation
   E_net = E_kin + E_pot;
 equation
@@ -157,7 +159,7 @@ equation
     ws[i].y_irr = y_irr[i];
     ws[i].F_susp = prim[i].F_y;
     ws[i].M_susp = prim[i].M_psi;
-    ws[i].tau_steer = tau_steer[i];
+    ws[i].tau_steer = tau_steer[i] - J_steer*ddpsi_rel[i];
   end for;
   ws[1].dkappa_ds = dkds_b[1];
   ws[2].dkappa_ds = dkds_b[1];
@@ -218,9 +220,9 @@ equation
   end for;
   // bogie j carries wheelsets 2j-1 and 2j: primary reactions, actuator reactions, secondary link
   bogie[1].F = prim[1].F_on_a + prim[2].F_on_a + sec[1].F_y;
-  bogie[1].M = prim[1].M_on_a + prim[2].M_on_a + sec[1].M_psi - tau_steer[1] - tau_steer[2];
+  bogie[1].M = prim[1].M_on_a + prim[2].M_on_a + sec[1].M_psi - ws[1].tau_steer - ws[2].tau_steer;
   bogie[2].F = prim[3].F_on_a + prim[4].F_on_a + sec[2].F_y;
-  bogie[2].M = prim[3].M_on_a + prim[4].M_on_a + sec[2].M_psi - tau_steer[3] - tau_steer[4];
+  bogie[2].M = prim[3].M_on_a + prim[4].M_on_a + sec[2].M_psi - ws[3].tau_steer - ws[4].tau_steer;
   body.V = V;
   body.dV = dV;
   body.kappa = kappa_c;
@@ -254,6 +256,10 @@ equation
   dpsi_rel[2] = ws[2].w - bogie[1].w;
   dpsi_rel[3] = ws[3].w - bogie[2].w;
   dpsi_rel[4] = ws[4].w - bogie[2].w;
+  ddpsi_rel[1] = der(ws[1].w) - der(bogie[1].w);
+  ddpsi_rel[2] = der(ws[2].w) - der(bogie[1].w);
+  ddpsi_rel[3] = der(ws[3].w) - der(bogie[2].w);
+  ddpsi_rel[4] = der(ws[4].w) - der(bogie[2].w);
   for j in 1:2 loop
     y_b[j] = bogie[j].y;
     psi_b[j] = bogie[j].psi;
@@ -279,7 +285,8 @@ equation
     + 0.5*m_w*(ws[1].v^2 + ws[2].v^2 + ws[3].v^2 + ws[4].v^2)
     + 0.5*I_wz*(ws[1].w^2 + ws[2].w^2 + ws[3].w^2 + ws[4].w^2)
     + 0.5*m_b*(bogie[1].v^2 + bogie[2].v^2) + 0.5*I_bz*(bogie[1].w^2 + bogie[2].w^2)
-    + 0.5*m_c*body.v^2 + 0.5*I_cz*body.w^2;
+    + 0.5*m_c*body.v^2 + 0.5*I_cz*body.w^2
+    + 0.5*J_steer*(dpsi_rel[1]^2 + dpsi_rel[2]^2 + dpsi_rel[3]^2 + dpsi_rel[4]^2);
   E_pot = ws[1].E_pot + ws[2].E_pot + ws[3].E_pot + ws[4].E_pot
     + prim[1].E_spring + prim[2].E_spring + prim[3].E_spring + prim[4].E_spring + sec[1].E_spring + sec[2].E_spring;
   E_closure = E_kin + E_pot - E_net;

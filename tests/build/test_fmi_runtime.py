@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import shutil
-from ctypes import byref
-
 import numpy as np
 import pytest
 from fmpy import calloc, extract, free, read_model_description
@@ -16,7 +14,6 @@ from fmpy.fmi2 import (
     fmi2CallbackFunctions,
     fmi2CallbackLoggerTYPE,
 )
-from fmpy.logging import addLoggerProxy
 
 from . import references as ref
 
@@ -40,7 +37,9 @@ class Slave:
             callbacks.logger = fmi2CallbackLoggerTYPE(logger)
             callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
             callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-            addLoggerProxy(byref(callbacks))
+            # No fmpy.logging.addLoggerProxy here: it keeps a process-global pointer to this
+            # Python callback, which would dangle after the test (and crash later FMU calls).
+            # The runtime passes fully formatted messages, so the plain callback suffices.
             self._callbacks = callbacks  # keep alive
         self.fmu.instantiate(loggingOn=logger is not None, callbacks=callbacks)
 

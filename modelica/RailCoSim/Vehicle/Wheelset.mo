@@ -14,6 +14,7 @@ model Wheelset "Solid-axle wheelset with conical wheels: lateral, yaw and spin d
   parameter RailCoSim.SI.TranslationalSpringConstant K_rail = 2.0e7 "lateral rail stiffness at flange contact (eq. 3-23)";
   parameter RailCoSim.SI.Length delta_f = 0.00923 "flange clearance (table A-1)";
   parameter RailCoSim.SI.Velocity V_min = 0.5 "speed below which creepages are regularised";
+  parameter Real beta_eps = 1e-6 "regularisation of |F'|/(mu N) at zero creepage: keeps the derivative finite (force error < 4e-7)";
   parameter RailCoSim.SI.Acceleration g = 9.81 "gravitational acceleration";
   parameter RailCoSim.SI.Length y0 = 0 "initial lateral displacement";
   parameter RailCoSim.SI.Angle psi0 = 0 "initial yaw angle";
@@ -85,8 +86,8 @@ equation
   xi_y = (v - V*psi)/Vc;
   // Kalker linear creep with load scaling (3-16, 3-17), Johnson-Vermeulen saturation (3-18..3-20)
   load_factor = (N/N_ref)^(2/3);
-  alpha_l = RailCoSim.Vehicle.johnsonVermeulen(sqrt((f33_ref*xi_x_l)^2 + (f11_ref*xi_y)^2)*load_factor/(mu_friction*N));
-  alpha_r = RailCoSim.Vehicle.johnsonVermeulen(sqrt((f33_ref*xi_x_r)^2 + (f11_ref*xi_y)^2)*load_factor/(mu_friction*N));
+  alpha_l = RailCoSim.Vehicle.johnsonVermeulen(sqrt(((f33_ref*xi_x_l)^2 + (f11_ref*xi_y)^2)*load_factor^2/(mu_friction*N)^2 + beta_eps^2));
+  alpha_r = RailCoSim.Vehicle.johnsonVermeulen(sqrt(((f33_ref*xi_x_r)^2 + (f11_ref*xi_y)^2)*load_factor^2/(mu_friction*N)^2 + beta_eps^2));
   Fx_l = -alpha_l*load_factor*f33_ref*xi_x_l;
   Fx_r = -alpha_r*load_factor*f33_ref*xi_x_r;
   Fy_l = -alpha_l*load_factor*f11_ref*xi_y;
