@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import shutil
+
 import numpy as np
 import pytest
 from fmpy import calloc, extract, free, read_model_description

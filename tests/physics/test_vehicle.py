@@ -91,19 +91,24 @@ def test_contact_power_is_never_negative_and_energy_balance_closes(vehicle_fmu):
     """Curve entry (curvature ramp over 30 m) with cant deficiency: the model's energy books."""
     v = 40.0
     veh = make(vehicle_fmu, v0=v)
-    names = ["s", "E_closure", "E_drive", "E_contact[1]"] + [
-        f"P_contact[{i}]" for i in range(1, 5)
-    ]
+    names = ["s", "E_closure", "E_drive", "E_contact[1]"] + [f"P_contact[{i}]" for i in range(1, 5)]
     offsets = {"w": [9 + 1.28, 9 - 1.28, -9 + 1.28, -9 - 1.28], "b": [9.0, -9.0], "c": [0.0]}
     kappa1, ramp = 1 / 1000, 30.0
     try:
         logs = {k: [] for k in names}
         for _ in range(3000):
             s = veh.get("s")[0]
-            frac = {b: [min(max((s + x) / ramp, 0.0), 1.0) for x in xs] for b, xs in offsets.items()}
-            veh.set(kappa_w=[kappa1 * f for f in frac["w"]], kappa_b=[kappa1 * f for f in frac["b"]],
-                    kappa_c=kappa1 * frac["c"][0], phi_w=[CANT * 0.5 * f for f in frac["w"]],
-                    phi_b=[CANT * 0.5 * f for f in frac["b"]], phi_c=CANT * 0.5 * frac["c"][0])
+            frac = {
+                b: [min(max((s + x) / ramp, 0.0), 1.0) for x in xs] for b, xs in offsets.items()
+            }
+            veh.set(
+                kappa_w=[kappa1 * f for f in frac["w"]],
+                kappa_b=[kappa1 * f for f in frac["b"]],
+                kappa_c=kappa1 * frac["c"][0],
+                phi_w=[CANT * 0.5 * f for f in frac["w"]],
+                phi_b=[CANT * 0.5 * f for f in frac["b"]],
+                phi_c=CANT * 0.5 * frac["c"][0],
+            )
             tau = resistance(veh.get("v")[0]) * R0 / 4 + 5e3 * (v - veh.get("v")[0])
             veh.set(tau_drive=[tau] * 4)
             veh.fmu.doStep(veh.t, 0.001)
@@ -183,7 +188,9 @@ def _max_real_eigenvalue(vehicle_fmu, v: float, lam: float) -> float:
 
 def linear_critical_speed(vehicle_fmu, lam: float, lo: float = 60.0, hi: float = 250.0) -> float:
     """Lowest speed where a mode of the linearised straight-track vehicle becomes unstable."""
-    assert _max_real_eigenvalue(vehicle_fmu, lo, lam) < 0 < _max_real_eigenvalue(vehicle_fmu, hi, lam)
+    assert (
+        _max_real_eigenvalue(vehicle_fmu, lo, lam) < 0 < _max_real_eigenvalue(vehicle_fmu, hi, lam)
+    )
     while hi - lo > 0.5:
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if _max_real_eigenvalue(vehicle_fmu, mid, lam) < 0 else (lo, mid)
@@ -212,8 +219,15 @@ def test_interface_matches_spec(vehicle_fmu):
     var = {v.name: v for v in md.modelVariables}
     arrays = {4: ["tau_drive", "tau_steer", "kappa_w", "phi_w", "y_irr"], 2: ["kappa_b", "phi_b"]}
     inputs = {"kappa_c": "1/m", "phi_c": "rad", "grade": "rad"}
-    units = {"tau_drive": "N.m", "tau_steer": "N.m", "kappa_w": "1/m", "phi_w": "rad",
-             "y_irr": "m", "kappa_b": "1/m", "phi_b": "rad"}
+    units = {
+        "tau_drive": "N.m",
+        "tau_steer": "N.m",
+        "kappa_w": "1/m",
+        "phi_w": "rad",
+        "y_irr": "m",
+        "kappa_b": "1/m",
+        "phi_b": "rad",
+    }
     for n, names in arrays.items():
         for base in names:
             for i in range(1, n + 1):
@@ -221,12 +235,32 @@ def test_interface_matches_spec(vehicle_fmu):
     for name, unit in inputs.items():
         assert var[name].causality == "input", name
         assert var[name].unit == unit, name
-    outputs = {"v": "m/s", "s": "m", "y_c": "m", "psi_c": "rad", "F_aero": "N", "F_mech": "N",
-               "F_grade": "N"}
-    per_wheelset = {"omega_w": "rad/s", "y_w": "m", "psi_w": "rad", "dy_w": "m/s",
-                    "dpsi_w": "rad/s", "xi_x_l": None, "xi_x_r": None, "xi_y_l": None,
-                    "xi_y_r": None, "Fx_l": "N", "Fx_r": "N", "Fy_l": "N", "Fy_r": "N",
-                    "F_flange": "N", "P_contact": "W"}
+    outputs = {
+        "v": "m/s",
+        "s": "m",
+        "y_c": "m",
+        "psi_c": "rad",
+        "F_aero": "N",
+        "F_mech": "N",
+        "F_grade": "N",
+    }
+    per_wheelset = {
+        "omega_w": "rad/s",
+        "y_w": "m",
+        "psi_w": "rad",
+        "dy_w": "m/s",
+        "dpsi_w": "rad/s",
+        "xi_x_l": None,
+        "xi_x_r": None,
+        "xi_y_l": None,
+        "xi_y_r": None,
+        "Fx_l": "N",
+        "Fx_r": "N",
+        "Fy_l": "N",
+        "Fy_r": "N",
+        "F_flange": "N",
+        "P_contact": "W",
+    }
     for base, unit in per_wheelset.items():
         for i in range(1, 5):
             outputs[f"{base}[{i}]"] = unit

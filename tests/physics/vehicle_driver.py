@@ -18,14 +18,22 @@ def resistance(v: float) -> float:
 class Vehicle:
     """One VehicleDynamics instance: constant track, speed held by a P controller on tau_drive."""
 
-    def __init__(self, fmu_path: str, parameters: dict[str, float] | None = None,
-                 tolerance: float = 1e-7, unzipdir: str | None = None):
+    def __init__(
+        self,
+        fmu_path: str,
+        parameters: dict[str, float] | None = None,
+        tolerance: float = 1e-7,
+        unzipdir: str | None = None,
+    ):
         self.md = read_model_description(fmu_path)
         self.unzipdir = unzipdir or extract(fmu_path)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier,
-                             instanceName="vehicle")
+        self.fmu = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.unzipdir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName="vehicle",
+        )
         self.fmu.instantiate()
         self.fmu.setupExperiment(tolerance=tolerance, startTime=0.0)
         self.fmu.enterInitializationMode()
@@ -44,14 +52,27 @@ class Vehicle:
 
     def curve(self, kappa: float, phi: float) -> None:
         """Constant curvature and cant under every body."""
-        self.set(kappa_w=[kappa] * 4, kappa_b=[kappa] * 2, kappa_c=kappa,
-                 phi_w=[phi] * 4, phi_b=[phi] * 2, phi_c=phi)
+        self.set(
+            kappa_w=[kappa] * 4,
+            kappa_b=[kappa] * 2,
+            kappa_c=kappa,
+            phi_w=[phi] * 4,
+            phi_b=[phi] * 2,
+            phi_c=phi,
+        )
 
     def get(self, *names: str) -> np.ndarray:
         return np.array(self.fmu.getReal([self.vr[n] for n in names]))
 
-    def run(self, duration: float, h: float, names: list[str], v_ref: float | None = None,
-            gain: float = 5e3, extra_torque: float = 0.0) -> dict[str, np.ndarray]:
+    def run(
+        self,
+        duration: float,
+        h: float,
+        names: list[str],
+        v_ref: float | None = None,
+        gain: float = 5e3,
+        extra_torque: float = 0.0,
+    ) -> dict[str, np.ndarray]:
         """Step for ``duration``; with v_ref, tau_drive = feed-forward + gain*(v_ref - v)."""
         n = int(round(duration / h))
         out = {k: np.empty(n + 1) for k in ["time", *names]}
