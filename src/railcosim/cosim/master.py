@@ -1,0 +1,553 @@
+"""Co-simulation master: steps FMU instances, moves values along connections, books bonds.
+
+Lifecycle (each call once, in this order):
+
+1. ``Master(...)`` loads every FMU instance of the system structure and checks every
+   connection (variables exist, causality output -> input, units equal) before anything
+   runs; all problems are reported together, each naming both ends and the .ssd line.
+2. ``initialize()`` sets parameters, enters initialization mode and iterates the connected
+   values to a fixed point (outputs -> inputs) before leaving initialization mode.
+3. ``run(stop_time)`` performs macro steps until ``stop_time``; observers (the MCAP logger,
+   integrators of summary quantities) see every completed step read-only.
+4. ``close()`` frees the instances (also after a failure).
+
+Memory layout: one float64 array ``mem`` holds the system signals, then every instance's
+outputs, then every instance's inputs. The FMI get/set calls read and write ``mem``
+directly through ctypes views, and connections are one ``numpy.take`` per instance, so a
+macro step allocates nothing.
+
+Coupling: Gauss-Seidel (instances in order, each sees the newest outputs) or Jacobi (all
+see the outputs at the start of the step). Input extrapolation order 0 (hold) or 1 (the
+input is set to its linearly extrapolated mid-step value). Optional fixed-point iterations
+per macro step (state rollback with fmi2Get/SetFMUstate). Variable step: the power-bond
+energy residual of the last step drives the next step size (ECCO-like, cf. Sadjina et al.
+2017 and libcosim's ecco_algorithm); a step whose residual exceeds the tolerance by more
+than a factor 2 is rolled back and repeated with half the step when all FMUs can save state.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal, Protocol
+
+import numpy as np
+
+from .slave import FMUCache, FMUError, Slave, sha256_file
+from .ssp import SystemStructure
+
+
+class ConnectionCheckError(ValueError):
+    """Connections or parameters that do not fit the FMUs; lists every problem found."""
+
+
+@dataclass
+class VariableStep:
+    tolerance_J: float = 1.0  # allowed bond energy residual per macro step [J]
+    min_step: float = 1e-4
+    max_step: float = 1e-2
+
+
+@dataclass
+class MasterSettings:
+    step: float = 1e-3
+    coupling: Literal["gauss_seidel", "jacobi"] = "gauss_seidel"
+    extrapolation: int = 0
+    iterations: int = 1
+    variable_step: VariableStep | None = None
+    fmu_tolerance: float | None = 1e-6
+    order: list[str] | None = None  # Gauss-Seidel order; default: .ssd element order
+
+
+class SystemInputs(Protocol):
+    """Provides the system's own signals (``track.*``, ``operation.*``)."""
+
+    names: list[str]
+
+    def bind(self, master: Master) -> None:
+        """Called once after the memory layout is fixed (look up indices here)."""
+
+    def update(self, t: float, h: float, values: np.ndarray) -> None:
+        """Write the signal values for the step starting at ``t`` into ``values``."""
+
+
+class Observer(Protocol):
+    def start(self, master: Master) -> None: ...
+
+    def step(self, t: float, master: Master) -> None: ...
+
+    def finish(self, master: Master, status: str, error: str | None) -> None: ...
+
+
+@dataclass
+class BondBook:
+    name: str
+    energy_a: float = 0.0  # energy that left side a [J]
+    energy_b: float = 0.0  # energy that arrived at side b [J]
+
+    @property
+    def residual(self) -> float:
+        return self.energy_a - self.energy_b
+
+
+@dataclass
+class _Instance:
+    slave: Slave
+    out_names: list[str]
+    out_vrs: object
+    out_vals: object
+    out_slice: slice
+    in_names: list[str]
+    in_vrs: object
+    in_vals: object
+    in_slice: slice
+    in_src: np.ndarray  # indices into mem of each input's source
+
+
+@dataclass
+class RunResult:
+    status: str
+    error: str | None
+    t_end: float
+    steps: int
+    rejected_steps: int
+    wall_time: float
+    bonds: dict[str, BondBook] = field(default_factory=dict)
+
+
+class Master:
+    def __init__(
+        self,
+        structure: SystemStructure,
+        system_inputs: SystemInputs,
+        settings: MasterSettings,
+        *,
+        fmu_overrides: dict[str, Path] | None = None,
+        parameters: dict[str, dict[str, float]] | None = None,
+        observers: list[Observer] | None = None,
+        where: str = "",
+    ) -> None:
+        self.structure = structure
+        self.settings = settings
+        self.system_inputs = system_inputs
+        self.observers = observers or []
+        self.parameters = parameters or {}
+        self.where = where
+        self.cache = FMUCache()
+        self.instances: dict[str, _Instance] = {}
+        self.fmu_info: dict[str, dict[str, str]] = {}
+        self.t = 0.0
+        self.h = settings.step
+        self.steps = 0
+        self.rejected = 0
+        self.iterations_done = 0
+        self._slaves: dict[str, Slave] = {}
+        overrides = fmu_overrides or {}
+        try:
+            for name, comp in structure.components.items():
+                fmu = Path(overrides.get(name, comp.source))
+                unzip, md = self.cache.get(fmu)
+                self._slaves[name] = Slave(name, fmu, unzip, md)
+                self.fmu_info[name] = {"fmu": str(fmu), "guid": md.guid, "sha256": sha256_file(fmu)}
+            self._layout()
+        except BaseException:
+            self.close()
+            raise
+
+    # ------------------------------------------------------------------ setup
+    def _layout(self) -> None:
+        st = self.structure
+        problems: list[str] = []
+        sys_names = list(self.system_inputs.names)
+        sys_index = {n: k for k, n in enumerate(sys_names)}
+        for name in st.system_connectors:
+            if name not in sys_index:
+                problems.append(
+                    f"{st.where(st.system_connectors[name].line)}: system connector "
+                    f"'{name}' is not a signal the master provides "
+                    f"(known: track.*, operation.* signals of the scenario)"
+                )
+        # outputs of every instance (all of them are logged), then inputs that are connected
+        offset = len(sys_names)
+        out_index: dict[tuple[str, str], int] = {}
+        out_names: dict[str, list[str]] = {}
+        for name, slave in self._slaves.items():
+            names = [
+                v.name
+                for v in slave.variables.values()
+                if v.causality == "output" and v.type == "Real"
+            ]
+            out_names[name] = names
+            for k, n in enumerate(names):
+                out_index[(name, n)] = offset + k
+            offset += len(names)
+        in_names: dict[str, list[str]] = {n: [] for n in self._slaves}
+        in_src: dict[str, list[int]] = {n: [] for n in self._slaves}
+        for c in st.connections:
+            where = st.where(c.line)
+            # source
+            if c.start_element is None:
+                src = sys_index.get(c.start_connector)
+                if src is None:
+                    problems.append(
+                        f"{where}: connection {c.describe()}: '{c.start_connector}' "
+                        "is not a system signal"
+                    )
+                    continue
+                src_unit = st.system_connectors.get(c.start_connector)
+                src_unit = src_unit.unit if src_unit else None
+            else:
+                slave = self._slaves.get(c.start_element)
+                if slave is None:
+                    problems.append(
+                        f"{where}: connection {c.describe()}: no component '{c.start_element}'"
+                    )
+                    continue
+                var = slave.variables.get(c.start_connector)
+                if var is None:
+                    problems.append(
+                        f"{where}: connection {c.describe()}: FMU "
+                        f"'{slave.fmu_path.name}' of '{c.start_element}' has no "
+                        f"variable '{c.start_connector}'"
+                    )
+                    continue
+                if var.causality != "output":
+                    problems.append(
+                        f"{where}: connection {c.describe()}: start "
+                        f"'{c.start_element}.{c.start_connector}' has causality "
+                        f"'{var.causality}', expected 'output'"
+                    )
+                    continue
+                src = out_index[(c.start_element, c.start_connector)]
+                src_unit = var.unit
+            # destination
+            if c.end_element is None:
+                problems.append(
+                    f"{where}: connection {c.describe()}: connections to system "
+                    "outputs are not supported"
+                )
+                continue
+            slave = self._slaves.get(c.end_element)
+            if slave is None:
+                problems.append(
+                    f"{where}: connection {c.describe()}: no component '{c.end_element}'"
+                )
+                continue
+            var = slave.variables.get(c.end_connector)
+            if var is None:
+                problems.append(
+                    f"{where}: connection {c.describe()}: FMU "
+                    f"'{slave.fmu_path.name}' of '{c.end_element}' has no variable "
+                    f"'{c.end_connector}'"
+                )
+                continue
+            if var.causality != "input":
+                problems.append(
+                    f"{where}: connection {c.describe()}: end "
+                    f"'{c.end_element}.{c.end_connector}' has causality "
+                    f"'{var.causality}', expected 'input'"
+                )
+                continue
+            if src_unit and var.unit and src_unit != var.unit:
+                problems.append(
+                    f"{where}: connection {c.describe()}: unit mismatch: "
+                    f"'{src_unit}' -> '{var.unit}'"
+                )
+                continue
+            if c.end_connector in in_names[c.end_element]:
+                problems.append(
+                    f"{where}: connection {c.describe()}: input "
+                    f"'{c.end_element}.{c.end_connector}' is connected twice"
+                )
+                continue
+            in_names[c.end_element].append(c.end_connector)
+            in_src[c.end_element].append(src)
+        for comp, params in self.parameters.items():
+            if comp not in self._slaves:
+                problems.append(
+                    f"{self.where}parameters: no component '{comp}' in "
+                    f"{st.path} (components: {', '.join(self._slaves)})"
+                )
+                continue
+            for pname in params:
+                var = self._slaves[comp].variables.get(pname)
+                if var is None or var.causality != "parameter":
+                    kind = "no such variable" if var is None else f"a {var.causality} variable"
+                    problems.append(
+                        f"{self.where}parameters.{comp}.{pname}: {kind} in FMU "
+                        f"'{self._slaves[comp].fmu_path.name}', expected a parameter"
+                    )
+        for bond in st.bonds:
+            for side in (bond.a, bond.b):
+                slave = self._slaves.get(side.element)
+                if slave is None:
+                    problems.append(
+                        f"{st.where(bond.line)}: bond '{bond.name}': no component '{side.element}'"
+                    )
+                    continue
+                for vname in (side.effort, side.flow):
+                    if vname not in out_names[side.element] and vname not in in_names[side.element]:
+                        problems.append(
+                            f"{st.where(bond.line)}: bond '{bond.name}': "
+                            f"'{side.element}.{vname}' is neither an output nor a "
+                            "connected input"
+                        )
+        if problems:
+            raise ConnectionCheckError("the system cannot run:\n  " + "\n  ".join(problems))
+        n_in = sum(len(v) for v in in_names.values())
+        self.mem = np.zeros(offset + n_in)
+        self.n_sys = len(sys_names)
+        self.sys_values = self.mem[: self.n_sys]
+        in_offset = offset
+        self.out_index = out_index
+        self.in_index: dict[tuple[str, str], int] = {}
+        for name, slave in self._slaves.items():
+            outs = out_names[name]
+            o0 = out_index[(name, outs[0])] if outs else 0
+            ovrs, ovals = slave.real_array(outs, self.mem, o0)
+            ins = in_names[name]
+            ivrs, ivals = slave.real_array(ins, self.mem, in_offset)
+            for k, n in enumerate(ins):
+                self.in_index[(name, n)] = in_offset + k
+            self.instances[name] = _Instance(
+                slave,
+                outs,
+                ovrs,
+                ovals,
+                slice(o0, o0 + len(outs)),
+                ins,
+                ivrs,
+                ivals,
+                slice(in_offset, in_offset + len(ins)),
+                np.array(in_src[name], dtype=np.intp),
+            )
+            in_offset += len(ins)
+        order = self.settings.order or list(self._slaves)
+        unknown = [n for n in order if n not in self.instances]
+        if unknown or sorted(order) != sorted(self.instances):
+            raise ConnectionCheckError(
+                f"{self.where}master.order must list every component "
+                f"exactly once: {sorted(self.instances)}"
+            )
+        self.order = [self.instances[n] for n in order]
+        # bonds: indices of effort and flow as each side saw them
+        self.bonds = [BondBook(b.name) for b in st.bonds]
+
+        def idx(element: str, var: str) -> int:
+            return self.out_index.get((element, var), self.in_index.get((element, var), -1))
+
+        self._bond_idx = np.array(
+            [
+                [
+                    idx(b.a.element, b.a.effort),
+                    idx(b.a.element, b.a.flow),
+                    idx(b.b.element, b.b.effort),
+                    idx(b.b.element, b.b.flow),
+                ]
+                for b in st.bonds
+            ],
+            dtype=np.intp,
+        ).reshape(-1, 4)
+        # inputs are held over a step: their value at the step start is their value now
+        in_lo, in_hi = offset, offset + n_in
+        self._bond_held = (self._bond_idx >= in_lo) & (self._bond_idx < in_hi)
+        self._mem_prev = self.mem.copy()
+        self._in_prev = np.zeros(n_in)
+        self._in_sl = slice(offset, offset + n_in)
+        self.system_inputs.bind(self)
+
+    def index_of(self, element: str, variable: str) -> int:
+        """Index in ``mem`` of an output (or connected input) of an instance."""
+        key = (element, variable)
+        if key in self.out_index:
+            return self.out_index[key]
+        if key in self.in_index:
+            return self.in_index[key]
+        raise KeyError(f"'{element}.{variable}' is not an output or connected input")
+
+    def slave(self, name: str) -> Slave:
+        return self._slaves[name]
+
+    # ------------------------------------------------------------------ initialization
+    def initialize(self, t0: float = 0.0, max_iterations: int = 50, tol: float = 1e-10) -> int:
+        """Enter initialization, set parameters, iterate connections to consistency, exit."""
+        self.t = t0
+        for name, inst in self.instances.items():
+            inst.slave.setup(t0, self.settings.fmu_tolerance)
+            for pname, value in self.parameters.get(name, {}).items():
+                inst.slave.set_parameter(pname, value, self.where)
+        self.system_inputs.update(t0, self.h, self.sys_values)
+        prev = self.mem.copy()
+        iterations = 0
+        while iterations < max_iterations:
+            iterations += 1
+            for inst in self.instances.values():
+                np.take(self.mem, inst.in_src, out=self.mem[inst.in_slice])
+                inst.slave.set(inst.in_vrs, inst.in_vals, len(inst.in_names), t0)
+            for inst in self.instances.values():
+                inst.slave.get(inst.out_vrs, inst.out_vals, len(inst.out_names), t0)
+            self.system_inputs.update(t0, self.h, self.sys_values)
+            change = np.max(np.abs(self.mem - prev) / (1.0 + np.abs(self.mem)), initial=0.0)
+            np.copyto(prev, self.mem)
+            if change <= tol:
+                break
+        for inst in self.instances.values():
+            inst.slave.exit_initialization()
+        for inst in self.instances.values():
+            inst.slave.get(inst.out_vrs, inst.out_vals, len(inst.out_names), t0)
+        np.copyto(self._mem_prev, self.mem)
+        np.copyto(self._in_prev, self.mem[self._in_sl])
+        self.init_iterations = iterations
+        return iterations
+
+    # ------------------------------------------------------------------ stepping
+    def _transfer(self, inst: _Instance, h: float) -> None:
+        target = self.mem[inst.in_slice]
+        np.take(self.mem, inst.in_src, out=target)
+        if self.settings.extrapolation == 1 and self.steps > 0:
+            prev = self._in_prev[
+                inst.in_slice.start - self._in_sl.start : inst.in_slice.stop - self._in_sl.start
+            ]
+            target += (0.5 * h / self._h_prev) * (target - prev)
+
+    def _macro_step(self, t: float, h: float) -> None:
+        self.system_inputs.update(t, h, self.sys_values)
+        if self.settings.coupling == "jacobi":
+            for inst in self.order:
+                self._transfer(inst, h)
+            for inst in self.order:
+                s = inst.slave
+                s.set(inst.in_vrs, inst.in_vals, len(inst.in_names), t)
+                s.do_step(t, h)
+            for inst in self.order:
+                inst.slave.get(inst.out_vrs, inst.out_vals, len(inst.out_names), t + h)
+        else:
+            for inst in self.order:
+                self._transfer(inst, h)
+                s = inst.slave
+                s.set(inst.in_vrs, inst.in_vals, len(inst.in_names), t)
+                s.do_step(t, h)
+                s.get(inst.out_vrs, inst.out_vals, len(inst.out_names), t + h)
+
+    def _bond_step(self, h: float) -> np.ndarray:
+        """Energy through each bond in the last step, side a and side b (trapezoid) [J]."""
+        i = self._bond_idx
+        now = self.mem[i]
+        start = np.where(self._bond_held, now, self._mem_prev[i])
+        pa = now[:, 0] * now[:, 1] + start[:, 0] * start[:, 1]
+        pb = now[:, 2] * now[:, 3] + start[:, 2] * start[:, 3]
+        return 0.5 * h * pa, 0.5 * h * pb
+
+    def _save_states(self) -> list:
+        return [inst.slave.get_state() for inst in self.order]
+
+    def _restore(self, states: list) -> None:
+        for inst, state in zip(self.order, states, strict=True):
+            inst.slave.set_state(state)
+
+    def _free(self, states: list) -> None:
+        for inst, state in zip(self.order, states, strict=True):
+            inst.slave.free_state(state)
+
+    def run(
+        self,
+        stop_time: float,
+        progress: Callable[[float], None] | None = None,
+        stop_condition: Callable[[Master], bool] | None = None,
+    ) -> RunResult:
+        """Step from the current time to ``stop_time``; never raises for FMU failures:
+        they end the run with status 'error' (observers are finished either way)."""
+        wall0 = time.perf_counter()
+        settings = self.settings
+        vs = settings.variable_step
+        can_rollback = all(inst.slave.can_get_state for inst in self.order)
+        if (settings.iterations > 1 or vs is not None) and not can_rollback:
+            names = [i.slave.name for i in self.order if not i.slave.can_get_state]
+            raise ConnectionCheckError(
+                f"{self.where}master: fixed-point iterations / variable step need "
+                f"canGetAndSetFMUstate, which these FMUs lack: {', '.join(names)}"
+            )
+        for obs in self.observers:
+            obs.start(self)
+        status, error = "ok", None
+        self._h_prev = self.h
+        t0 = self.t
+        n_fixed = 0
+        self.residual_last = np.zeros(len(self.bonds))
+        try:
+            while self.t < stop_time - 1e-12 * max(1.0, abs(stop_time)):
+                if vs is None:
+                    h = settings.step
+                    t_next = t0 + (n_fixed + 1) * h
+                    if t_next > stop_time:
+                        t_next = stop_time
+                    h = t_next - self.t
+                else:
+                    h = min(self.h, stop_time - self.t)
+                states = self._save_states() if (settings.iterations > 1 or vs) else None
+                np.copyto(self._mem_prev, self.mem)
+                try:
+                    for k in range(settings.iterations):
+                        self._macro_step(self.t, h)
+                        if k < settings.iterations - 1:
+                            self._restore(states)
+                    ea, eb = self._bond_step(h)
+                    if vs is not None:
+                        err = float(np.max(np.abs(ea - eb), initial=0.0)) / vs.tolerance_J
+                        if err > 2.0 and h > vs.min_step * (1 + 1e-9):
+                            self._restore(states)
+                            np.copyto(self.mem, self._mem_prev)
+                            self.rejected += 1
+                            self.h = max(vs.min_step, 0.5 * h)
+                            continue
+                        factor = 2.0 if err < 1e-12 else min(2.0, max(0.5, 0.9 / math.sqrt(err)))
+                        self.h = min(vs.max_step, max(vs.min_step, h * factor))
+                finally:
+                    if states is not None:
+                        self._free(states)
+                for book, a, b in zip(self.bonds, ea, eb, strict=True):
+                    book.energy_a += a
+                    book.energy_b += b
+                self.residual_last = ea - eb
+                self._h_prev = h
+                np.copyto(self._in_prev, self.mem[self._in_sl])
+                self.steps += 1
+                n_fixed += 1
+                self.t = self.t + h if vs is not None else t0 + n_fixed * settings.step
+                if vs is None and self.t > stop_time:
+                    self.t = stop_time
+                self.last_h = h
+                for obs in self.observers:
+                    obs.step(self.t, self)
+                if progress is not None:
+                    progress(self.t)
+                if stop_condition is not None and stop_condition(self):
+                    break
+        except FMUError as exc:
+            status, error = "error", str(exc)
+        except KeyboardInterrupt:
+            status, error = "interrupted", "interrupted by the user"
+        finally:
+            for obs in self.observers:
+                obs.finish(self, status, error)
+        return RunResult(
+            status,
+            error,
+            self.t,
+            self.steps,
+            self.rejected,
+            time.perf_counter() - wall0,
+            {b.name: b for b in self.bonds},
+        )
+
+    def values(self, element: str, names: list[str]) -> np.ndarray:
+        return self.mem[[self.index_of(element, n) for n in names]]
+
+    def close(self) -> None:
+        for slave in self._slaves.values():
+            slave.close()
+        self._slaves.clear()
+        self.cache.cleanup()

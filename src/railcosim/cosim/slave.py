@@ -1,0 +1,244 @@
+"""One FMU instance as the master sees it: loaded with FMPy, called through raw ctypes.
+
+FMPy (``fmpy.fmi2.FMU2Slave``) loads the binary and binds the FMI functions. The hot path
+(set inputs, doStep, get outputs) calls the bound ctypes functions directly with arrays
+prepared once, so a macro step allocates nothing; the status is checked here and turned
+into :class:`FMUError` naming the instance, the function and the time.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import hashlib
+import shutil
+import tempfile
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from fmpy import calloc, free, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+
+FMI2_STATUS = ("fmi2OK", "fmi2Warning", "fmi2Discard", "fmi2Error", "fmi2Fatal", "fmi2Pending")
+
+
+class FMUError(RuntimeError):
+    """An FMU call returned fmi2Error/fmi2Fatal (or the FMU could not be loaded)."""
+
+    def __init__(self, instance: str, message: str, log: list[str] | None = None) -> None:
+        self.instance = instance
+        self.log = log or []
+        detail = ("\n  FMU log:\n    " + "\n    ".join(self.log[-8:])) if self.log else ""
+        super().__init__(f"FMU instance '{instance}': {message}{detail}")
+
+
+def sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with path.open("rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def extract_fmu(fmu: Path, into: Path) -> Path:
+    """Unzip an FMU safely (no absolute paths, no '..' components) into ``into``."""
+    if not fmu.is_file():
+        raise FileNotFoundError(f"{fmu}: FMU file not found")
+    try:
+        zf = zipfile.ZipFile(fmu)
+    except zipfile.BadZipFile:
+        raise FMUError(fmu.name, f"{fmu}: not an FMU (not a zip archive)") from None
+    with zf:
+        for member in zf.infolist():
+            target = (into / member.filename).resolve()
+            if not str(target).startswith(str(into.resolve())):
+                raise FMUError(
+                    fmu.name,
+                    f"{fmu}: archive member '{member.filename}' would be "
+                    "extracted outside the FMU folder (path traversal); refused",
+                )
+        zf.extractall(into)
+    return into
+
+
+@dataclass
+class Variable:
+    name: str
+    vr: int
+    causality: str
+    variability: str
+    type: str
+    unit: str | None
+    start: str | None
+
+
+class Slave:
+    """An instantiated FMI 2.0 co-simulation FMU."""
+
+    def __init__(self, name: str, fmu: Path, unzipdir: Path, model_description=None) -> None:
+        self.name = name
+        self.fmu_path = fmu
+        self.md = model_description or read_model_description(str(fmu))
+        if self.md.coSimulation is None:
+            raise FMUError(name, f"{fmu}: the FMU does not support co-simulation")
+        self.variables: dict[str, Variable] = {}
+        for v in self.md.modelVariables:
+            unit = v.unit or (v.declaredType.unit if v.declaredType is not None else None)
+            self.variables[v.name] = Variable(
+                v.name,
+                v.valueReference,
+                v.causality or "local",
+                v.variability or "continuous",
+                v.type,
+                unit,
+                v.start,
+            )
+        self.log: list[str] = []
+        self.fmu = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=str(unzipdir),
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self._callbacks = fmi2CallbackFunctions()
+        self._callbacks.logger = fmi2CallbackLoggerTYPE(self._logger)
+        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        try:
+            self.fmu.instantiate(callbacks=self._callbacks, loggingOn=False)
+        except Exception as exc:
+            raise FMUError(name, f"fmi2Instantiate failed for {fmu}: {exc}", self.log) from None
+        f = self.fmu._functions
+        self._comp = self.fmu.component
+        self._set_real = f["fmi2SetReal"]
+        self._get_real = f["fmi2GetReal"]
+        self._do_step = f["fmi2DoStep"]
+        self.can_get_state = bool(self.md.coSimulation.canGetAndSetFMUstate)
+
+    # ------------------------------------------------------------------ logging
+    def _logger(self, env, instance, status, category, message) -> None:
+        text = message.decode("utf-8", "replace") if message else ""
+        self.log.append(f"[{FMI2_STATUS[status] if 0 <= status < 6 else status}] {text}")
+        if len(self.log) > 200:
+            del self.log[:100]
+
+    def check(self, status: int, function: str, t: float | None = None) -> None:
+        if status > 1:
+            when = f" at t={t:.9g} s" if t is not None else ""
+            raise FMUError(self.name, f"{function} returned {FMI2_STATUS[status]}{when}", self.log)
+
+    # ------------------------------------------------------------------ variables
+    def variable(self, name: str, where: str = "") -> Variable:
+        var = self.variables.get(name)
+        if var is None:
+            import difflib
+
+            close = difflib.get_close_matches(name, list(self.variables), n=3)
+            hint = f" (did you mean {', '.join(repr(c) for c in close)}?)" if close else ""
+            raise KeyError(
+                f"{where}FMU '{self.fmu_path.name}' of instance '{self.name}' has no "
+                f"variable '{name}'{hint}"
+            )
+        return var
+
+    def real_array(self, names: list[str], buffer: np.ndarray | None = None, offset: int = 0):
+        """(value references, value array) for ``names``; the values live in ``buffer``."""
+        vrs = (ctypes.c_uint * max(len(names), 1))(*[self.variables[n].vr for n in names])
+        if buffer is None:
+            buffer = np.zeros(max(len(names), 1))
+            offset = 0
+        vals = (ctypes.c_double * max(len(names), 1)).from_buffer(buffer, offset * 8)
+        return vrs, vals
+
+    # ------------------------------------------------------------------ FMI calls
+    def setup(self, t0: float, tolerance: float | None) -> None:
+        try:
+            self.fmu.setupExperiment(tolerance=tolerance, startTime=t0)
+            self.fmu.enterInitializationMode()
+        except Exception as exc:
+            raise FMUError(
+                self.name, f"setup/enterInitializationMode failed: {exc}", self.log
+            ) from None
+
+    def set_parameter(self, name: str, value: float, where: str = "") -> None:
+        var = self.variable(name, where)
+        if var.causality not in ("parameter", "input"):
+            raise ValueError(
+                f"{where}variable '{name}' of instance '{self.name}' is a "
+                f"{var.causality} {var.variability} variable, not a parameter"
+            )
+        try:
+            if var.type == "Integer":
+                self.fmu.setInteger([var.vr], [int(round(value))])
+            elif var.type == "Boolean":
+                self.fmu.setBoolean([var.vr], [bool(value)])
+            else:
+                self.fmu.setReal([var.vr], [float(value)])
+        except Exception as exc:
+            raise FMUError(
+                self.name, f"setting parameter '{name}' = {value} failed: {exc}", self.log
+            ) from None
+
+    def get_reals(self, names: list[str]) -> list[float]:
+        return list(self.fmu.getReal([self.variables[n].vr for n in names]))
+
+    def exit_initialization(self) -> None:
+        try:
+            self.fmu.exitInitializationMode()
+        except Exception as exc:
+            raise FMUError(self.name, f"exitInitializationMode failed: {exc}", self.log) from None
+
+    def set(self, vrs, vals, n: int, t: float) -> None:
+        if n:
+            self.check(self._set_real(self._comp, vrs, n, vals), "fmi2SetReal", t)
+
+    def get(self, vrs, vals, n: int, t: float) -> None:
+        if n:
+            self.check(self._get_real(self._comp, vrs, n, vals), "fmi2GetReal", t)
+
+    def do_step(self, t: float, h: float) -> None:
+        self.check(self._do_step(self._comp, t, h, 1), "fmi2DoStep", t)
+
+    def get_state(self):
+        return self.fmu.getFMUstate()
+
+    def set_state(self, state) -> None:
+        self.fmu.setFMUstate(state)
+
+    def free_state(self, state) -> None:
+        self.fmu.freeFMUstate(state)
+
+    def close(self) -> None:
+        # terminating after an error may fail; free the instance anyway
+        with contextlib.suppress(Exception):
+            self.fmu.terminate()
+        with contextlib.suppress(Exception):
+            self.fmu.freeInstance()
+
+
+class FMUCache:
+    """Extracts each FMU file once per run (several instances share one extraction)."""
+
+    def __init__(self) -> None:
+        self._dir = Path(tempfile.mkdtemp(prefix="railcosim-fmus-"))
+        self._unzipped: dict[Path, tuple[Path, object]] = {}
+
+    def get(self, fmu: Path):
+        fmu = fmu.resolve()
+        if fmu not in self._unzipped:
+            target = self._dir / f"{len(self._unzipped)}_{fmu.stem}"
+            target.mkdir()
+            extract_fmu(fmu, target)
+            self._unzipped[fmu] = (target, read_model_description(str(fmu)))
+        return self._unzipped[fmu]
+
+    def cleanup(self) -> None:
+        shutil.rmtree(self._dir, ignore_errors=True)
