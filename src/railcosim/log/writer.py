@@ -58,6 +58,11 @@ from typing import IO, Any
 import numpy as np
 from mcap.writer import CompressionType, Writer
 
+try:  # optional: about 3x faster message encoding (writes NaN/Inf as null by itself)
+    from orjson import dumps as _orjson_dumps
+except ImportError:  # pragma: no cover - depends on the environment
+    _orjson_dumps = None
+
 __all__ = [
     "ChannelHandle",
     "LogError",
@@ -74,6 +79,7 @@ WALL_FIELD = "wall_s"
 SCENARIO_ATTACHMENT = "scenario.yaml"
 SSD_ATTACHMENT = "system.ssd"
 PROFILE = "railcosim"
+_NS_LIMIT = 1 << 64  # MCAP times are uint64 nanoseconds
 _COMPRESSIONS = {
     "zstd": CompressionType.ZSTD,
     "lz4": CompressionType.LZ4,
@@ -123,6 +129,8 @@ class ChannelHandle:
     # hot-path state
     _countdown: int = field(default=1, repr=False)
     _template: str = field(default="", repr=False)
+    _keys: tuple[str, ...] = field(default=(), repr=False)
+    _n: int = field(default=0, repr=False)
 
 
 def _json_key(name: str) -> str:
@@ -175,6 +183,7 @@ def collect_versions() -> dict[str, str]:
         "fmpy": _package_version("fmpy"),
         "mcap": _package_version("mcap"),
         "numpy": np.__version__,
+        "orjson": _package_version("orjson"),
         "python": platform.python_version(),
         "platform": platform.platform(),
     }
@@ -255,6 +264,12 @@ class RunLogger:
     flush_interval:
         Close the chunk in progress when it is older than this many wall-clock
         seconds (checked when a message is written); ``None``: only by size.
+    encoder:
+        How messages are turned into JSON: ``"orjson"`` (fast, needs the
+        ``orjson`` package), ``"stdlib"`` (a fixed ``%``-template with
+        ``float.__repr__``), or ``"auto"``: orjson when installed. Both write
+        the shortest text that reads back as the same float64, and ``null``
+        for NaN/Inf.
 
     Use as a context manager: leaving the block normally closes with status
     ``"ok"``, leaving it with an exception closes with ``"error"`` and the
@@ -273,6 +288,7 @@ class RunLogger:
         compression: str = "zstd",
         chunk_size: int = 1024 * 1024,
         flush_interval: float | None = 30.0,
+        encoder: str = "auto",
     ) -> None:
         self.path = Path(path)
         if not isinstance(decimation, int) or isinstance(decimation, bool) or decimation < 1:
@@ -297,6 +313,14 @@ class RunLogger:
                     f"{self.path}: metadata entry {key!r}: keys and values must be strings, "
                     f"got {type(key).__name__} -> {type(value).__name__}"
                 )
+        if encoder not in ("auto", "orjson", "stdlib"):
+            raise LogError(
+                f"{self.path}: encoder must be 'auto', 'orjson' or 'stdlib', got {encoder!r}"
+            )
+        if encoder == "orjson" and _orjson_dumps is None:
+            raise LogError(f"{self.path}: encoder 'orjson' asked for, but orjson is not installed")
+        self._orjson = encoder != "stdlib" and _orjson_dumps is not None
+        self.encoder = "orjson" if self._orjson else "stdlib"
         if not isinstance(scenario_text, str):
             raise LogError(f"{self.path}: scenario_text must be a string")
         if ssd_text is not None and not isinstance(ssd_text, str):
@@ -331,6 +355,7 @@ class RunLogger:
             "decimation": str(decimation),
             "compression": compression,
             "chunk_size": str(chunk_size),
+            "encoder": self.encoder,
         }
         clash = sorted(set(run) & set(user))
         if clash:
@@ -399,6 +424,8 @@ class RunLogger:
             is_master=is_master,
         )
         handle._template = _template(names)
+        handle._keys = (TIME_FIELD, *names)
+        handle._n = len(names)
         self._channels[topic] = handle
         return handle
 
@@ -483,49 +510,56 @@ class RunLogger:
             row = [float(v) for v in values]
         if handle.is_master:
             row.append(time.perf_counter() - self._t0)
+        if len(row) != handle._n:
+            raise self._length_error(handle, row)
         total = sum(row, t)
         if total - total != 0.0:  # some value (or t) is NaN/Inf, or the sum overflowed
-            row = self._nonfinite(handle, t, row)
+            self._nonfinite(handle, t, row)
         try:
-            data = (handle._template % (t, *row)).encode()
+            if self._orjson:
+                row.insert(0, t)
+                data = _orjson_dumps(dict(zip(handle._keys, row)))  # noqa: B905 (length checked)
+            else:
+                data = (handle._template % (t, *row)).encode()
             ns = round(t * 1e9)
+            if not 0 <= ns < _NS_LIMIT:  # checked here: a bad time would spoil the whole chunk
+                raise ValueError("time out of range")
             self._writer.add_message(handle.channel_id, ns, data, ns, handle.written)
         except Exception as exc:
-            raise self._write_error(handle, t, row, exc) from exc
+            raise self._write_error(handle, t, exc) from exc
         handle.written += 1
         if time.monotonic() - self._last_flush > self._flush_interval:
             self.flush()
 
-    def _nonfinite(self, handle: ChannelHandle, t: float, row: list[float]) -> list[Any]:
+    def _nonfinite(self, handle: ChannelHandle, t: float, row: list[Any]) -> None:
+        """Count the non-finite values of ``row``; for the stdlib encoder make them ``null``."""
         if not math.isfinite(t):
             raise LogError(f"{self.path}: {handle.topic}: simulation time is {t!r}, not finite")
-        out: list[Any] = []
-        for name, v in zip(handle.names, row, strict=False):
-            if math.isfinite(v):
-                out.append(v)
-            else:
+        for i, v in enumerate(row):
+            if not math.isfinite(v):
                 handle.nonfinite += 1
                 if handle.first_nonfinite is None:
-                    handle.first_nonfinite = (t, name)
-                out.append(_NULL)
-        out.extend(row[len(handle.names) :])  # too many values: let the length check report it
-        return out
+                    handle.first_nonfinite = (t, handle.names[i])
+                if not self._orjson:  # orjson writes NaN/Inf as null by itself
+                    row[i] = _NULL
 
-    def _write_error(
-        self, handle: ChannelHandle, t: float, row: list[Any], exc: Exception
-    ) -> Exception:
+    def _length_error(self, handle: ChannelHandle, row: list[Any]) -> LogError:
         if self._closed:
             return LogError(f"{self.path}: the run log is closed; cannot log {handle.topic}")
-        n_expected = len(handle.names) - (1 if handle.is_master else 0)
-        n_given = len(row) - (1 if handle.is_master else 0)
-        if n_given != n_expected:
+        extra = 1 if handle.is_master else 0
+        n_expected = handle._n - extra
+        return LogError(
+            f"{self.path}: {handle.topic}: expected {n_expected} values "
+            f"({', '.join(handle.names[:n_expected])}), got {len(row) - extra}"
+        )
+
+    def _write_error(self, handle: ChannelHandle, t: float, exc: Exception) -> LogError:
+        if self._closed:
+            return LogError(f"{self.path}: the run log is closed; cannot log {handle.topic}")
+        if not isinstance(t, int | float) or not 0 <= t * 1e9 < _NS_LIMIT:
             return LogError(
-                f"{self.path}: {handle.topic}: expected {n_expected} values "
-                f"({', '.join(handle.names[:n_expected])}), got {n_given}"
-            )
-        if not isinstance(t, int | float) or t < 0:
-            return LogError(
-                f"{self.path}: {handle.topic}: simulation time must be a number >= 0 s, got {t!r}"
+                f"{self.path}: {handle.topic}: simulation time must be a number of seconds "
+                f">= 0 and < {_NS_LIMIT * 1e-9:.4g}, got {t!r}"
             )
         return LogError(f"{self.path}: {handle.topic}: cannot write message at t={t!r}: {exc}")
 
@@ -572,6 +606,8 @@ class RunLogger:
                 record[f"{topic}.first_nonfinite"] = (
                     f"{h.first_nonfinite[1]} at t={h.first_nonfinite[0]!r} s"
                 )
+        for h in self._channels.values():
+            h._n = -1  # any later log() of a written step fails with "closed", at no cost before
         try:
             self._writer.add_metadata("run_status", record)
             self._writer.finish()
