@@ -134,7 +134,12 @@ def _records(stream: StreamReader, data: RunData) -> Iterator[Any]:
             return
         except (McapError, struct.error, ValueError, EOFError, RuntimeError, OSError) as exc:
             # zstandard.ZstdError and lz4's errors derive from these too.
-            data.truncated = f"{type(exc).__name__}: {exc}".rstrip(": ")
+            kind = "struct.error" if isinstance(exc, struct.error) else type(exc).__name__
+            data.truncated = (
+                f"the file ends with an incomplete or unreadable record ({kind}: {exc})".replace(
+                    ": )", ")"
+                )
+            )
             return
         yield from inner
 
@@ -147,6 +152,7 @@ def _scan(
     schemas: dict[int, Schema] = {}
     by_id: dict[int, _Topic | None] = {}
     topics: dict[str, _Topic] = {}
+    footer = False
     with _open_checked(p) as f:
         stream = StreamReader(f, skip_magic=True)
         for rec in _records(stream, data):
@@ -182,7 +188,8 @@ def _scan(
                 data.attachments[rec.name] = bytes(rec.data)
                 data.attachment_media_types[rec.name] = rec.media_type
             elif isinstance(rec, Footer):
-                data.complete = True
+                footer = True
+    data.complete = footer and data.truncated is None  # footer and the closing magic
     data.units = {t: top.units for t, top in topics.items()}
     return data, topics
 
