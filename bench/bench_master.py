@@ -92,7 +92,7 @@ class Ramp:
     def sample(self, pos, out=None):
         f = np.clip((pos - 40.0) / 100.0, 0.0, 1.0)
         z = np.zeros_like(pos)
-        return SimpleNamespace(curvature=f / 1000.0, cant=0.1 * f, grade=z, y_irr=z)
+        return SimpleNamespace(kappa=f / 1000.0, phi=0.1 * f, grade=z, y_irr=z)
 
 
 def thesis_case(seconds: float) -> None:

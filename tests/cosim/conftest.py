@@ -46,7 +46,7 @@ class RampTrack:
     def sample(self, pos, out=None):
         f = np.clip((pos - self.s0) / (self.s1 - self.s0), 0.0, 1.0)
         z = np.zeros_like(pos)
-        return SimpleNamespace(curvature=self.kappa * f, cant=self.phi * f, grade=z, y_irr=z)
+        return SimpleNamespace(kappa=self.kappa * f, phi=self.phi * f, grade=z, y_irr=z)
 
 
 def equilibrium_parameters(v: float, active: bool, lam: float = 0.15) -> dict:

@@ -78,7 +78,7 @@ class VehicleTrackInputs:
         np.add(self._offsets, s, out=self._pos)
         smp = self.track.sample(self._pos, self._sample)
         self._sample = smp
-        k, c, g, y = smp.curvature, smp.cant, smp.grade, smp.y_irr
+        k, c, g, y = smp.kappa, smp.phi, smp.grade, smp.y_irr
         values[0] = self.v_ref
         values[1] = self.steering_enable
         values[2:6] = k[:4]

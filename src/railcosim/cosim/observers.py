@@ -1,0 +1,122 @@
+"""Read-only observers of the master: MCAP logging, trapezoid integrals, peak values.
+
+Each observer resolves what it reads to indices of ``master.mem`` in ``start`` and does
+only array arithmetic in ``step`` (the per-step path allocates nothing).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..log import RunLogger
+
+
+class LogObserver:
+    """One MCAP channel per FMU instance (all its Real outputs) and the master channel."""
+
+    def __init__(self, logger: RunLogger) -> None:
+        self.logger = logger
+
+    def start(self, master) -> None:
+        self._channels = []
+        for name, inst in master.instances.items():
+            units = [inst.slave.variables[n].unit or "" for n in inst.out_names]
+            handle = self.logger.add_channel(name, list(zip(inst.out_names, units, strict=True)))
+            self._channels.append((handle, master.mem[inst.out_slice]))
+        fields = [("h", "s"), ("steps", "1"), ("rejected_steps", "1")]
+        fields += [(f"bond_residual.{b.name}", "J") for b in master.bonds]
+        fields += [(f"bond_energy.{b.name}", "J") for b in master.bonds]
+        self._master = self.logger.add_master_channel(fields)
+        self._master_values = np.zeros(len(fields))
+        self._nb = len(master.bonds)
+
+    def step(self, t: float, master) -> None:
+        for handle, values in self._channels:
+            self.logger.log(handle, t, values)
+        mv = self._master_values
+        mv[0] = master.last_h
+        mv[1] = master.steps
+        mv[2] = master.rejected
+        for k, book in enumerate(master.bonds):
+            mv[3 + k] = book.residual
+            mv[3 + self._nb + k] = book.energy_a
+        self.logger.log(self._master, t, mv)
+
+    def finish(self, master, status: str, error: str | None) -> None:
+        self.logger.close(status=status, error=error)
+
+
+class IntegralObserver:
+    """Trapezoid integrals over time of chosen outputs, e.g. electrical power -> energy."""
+
+    def __init__(self, signals: list[tuple[str, str]]) -> None:
+        self.signals = signals
+        self.values: dict[tuple[str, str], float] = {}
+
+    def start(self, master) -> None:
+        present = [(e, v) for e, v in self.signals if (e, v) in master.out_index]
+        self._keys = present
+        self._idx = np.array([master.out_index[k] for k in present], dtype=np.intp)
+        self._prev = master.mem[self._idx].copy()
+        self._acc = np.zeros(len(present))
+        self._now = np.zeros(len(present))
+
+    def step(self, t: float, master) -> None:
+        np.take(master.mem, self._idx, out=self._now)
+        self._acc += 0.5 * master.last_h * (self._now + self._prev)
+        self._prev[:] = self._now
+
+    def finish(self, master, status: str, error: str | None) -> None:
+        self.values = dict(zip(self._keys, self._acc.tolist(), strict=True))
+
+
+class PeakObserver:
+    """Largest absolute value of chosen outputs over the run."""
+
+    def __init__(self, signals: list[tuple[str, str]]) -> None:
+        self.signals = signals
+        self.values: dict[tuple[str, str], float] = {}
+
+    def start(self, master) -> None:
+        self._keys = [(e, v) for e, v in self.signals if (e, v) in master.out_index]
+        self._idx = np.array([master.out_index[k] for k in self._keys], dtype=np.intp)
+        self._peak = np.abs(master.mem[self._idx])
+        self._now = np.zeros(len(self._keys))
+
+    def step(self, t: float, master) -> None:
+        np.take(master.mem, self._idx, out=self._now)
+        np.abs(self._now, out=self._now)
+        np.maximum(self._peak, self._now, out=self._peak)
+
+    def finish(self, master, status: str, error: str | None) -> None:
+        self.values = dict(zip(self._keys, self._peak.tolist(), strict=True))
+
+
+class NonFiniteGuard:
+    """Stops the run at the first NaN/Inf output, naming the instance, variable and time."""
+
+    def __init__(self) -> None:
+        self.error: str | None = None
+
+    def start(self, master) -> None:
+        self._names = []
+        for name, inst in master.instances.items():
+            self._names += [(name, n) for n in inst.out_names]
+        self._lo = min((i.out_slice.start for i in master.instances.values()), default=0)
+        self._hi = max((i.out_slice.stop for i in master.instances.values()), default=0)
+
+    def check(self, master) -> bool:
+        block = master.mem[self._lo:self._hi]
+        if np.isfinite(block).all():
+            return False
+        k = int(np.nonzero(~np.isfinite(block))[0][0])
+        inst, var = self._names[k]
+        self.error = (f"non-finite value {block[k]} of '{inst}.{var}' at t={master.t:.6g} s "
+                      "(blow-up); the run was stopped")
+        return True
+
+    def step(self, t: float, master) -> None:
+        pass
+
+    def finish(self, master, status: str, error: str | None) -> None:
+        pass
