@@ -63,7 +63,13 @@ def write_run(path: Path, encoder: str, **kw: object) -> None:
         assert veh.first_nonfinite == (6 * DT, "ws[1].y")
 
 
-def test_channels_decimation_and_exact_values(tmp_path: Path, encoder: str) -> None:
+def test_channels_decimation_and_exact_values(
+    tmp_path: Path, encoder: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    if encoder == "stdlib":  # read with the standard library's parser too
+        import railcosim.log.reader as reader
+
+        monkeypatch.setattr(reader, "_loads", json.loads)
     path = tmp_path / "run.mcap"
     write_run(path, encoder)
     run = read_run(path)
@@ -262,3 +268,16 @@ def test_constructor_errors(tmp_path: Path) -> None:
         RunLogger(p, scenario_text="", scenario_name="s", metadata={"decimation": "2"})
     with pytest.raises(LogError, match=r"nonexistent.*cannot create the run log"):
         RunLogger(tmp_path / "nonexistent" / "r.mcap", scenario_text="", scenario_name="s")
+
+
+def test_flush_and_flush_interval_close_chunks(tmp_path: Path) -> None:
+    path = tmp_path / "run.mcap"
+    with RunLogger(path, scenario_text="", scenario_name="s", flush_interval=1e-9) as log:
+        h = log.add_channel("a", [("x", "m")])
+        for k in range(5):
+            log.log(h, k * 0.1, np.array([float(k)]))  # each write is older than 1 ns
+        log.flush(fsync=True)  # nothing open: no empty chunk
+    with open(path, "rb") as f:
+        summary = make_reader(f).get_summary()
+    assert len(summary.chunk_indexes) == 5
+    assert summary.statistics.message_count == 5

@@ -26,6 +26,11 @@ from mcap.stream_reader import MAGIC_SIZE, StreamReader, breakup_chunk
 
 from .writer import TIME_FIELD, LogError
 
+try:  # optional, faster; reads NaN-free JSON exactly like json.loads
+    from orjson import loads as _loads
+except ImportError:  # pragma: no cover - depends on the environment
+    _loads = json.loads
+
 if TYPE_CHECKING:
     import pandas as pd
 
@@ -163,7 +168,7 @@ def _scan(
                 top.seen += 1
                 if (top.seen - 1) % decimate:
                     continue
-                msg = json.loads(rec.data)
+                msg = _loads(rec.data)
                 if top.names is None:
                     top.names = [k for k in msg if k != TIME_FIELD]
                     top.getter = _getter(top.names)

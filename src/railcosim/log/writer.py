@@ -524,7 +524,7 @@ class RunLogger:
             ns = round(t * 1e9)
             if not 0 <= ns < _NS_LIMIT:  # checked here: a bad time would spoil the whole chunk
                 raise ValueError("time out of range")
-            self._writer.add_message(handle.channel_id, ns, data, ns, handle.written)
+            self._writer.add_message(handle.channel_id, ns, data, ns, handle.written & 0xFFFFFFFF)
         except Exception as exc:
             raise self._write_error(handle, t, exc) from exc
         handle.written += 1
