@@ -37,7 +37,12 @@ Plotting in Foxglove
 Variable names that are not plain identifiers must be quoted in a message path:
 ``/fmu/vehicle."y_w[1]"`` or ``/fmu/vehicle."ws[1].y"`` (plain names need no
 quotes: ``/fmu/vehicle.v``).  Unquoted, the brackets would be read as an array
-index and the dot as a nested field.
+index and the dot as a nested field.  Quoted field names are part of the
+message-path grammar of current Foxglove/Lichtblick releases; the old
+open-source Foxglove Studio grammar accepted only ``[A-Za-z0-9_]`` field names
+(there such variables cannot be plotted, only inspected in the Raw Messages
+panel).  The schema gives every field the single type ``number`` because
+Foxglove's JSON Schema parser rejects type lists such as ``["number", "null"]``.
 """
 
 from __future__ import annotations
