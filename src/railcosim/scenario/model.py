@@ -1,0 +1,611 @@
+"""The experiment (scenario) file schema, validated with pydantic v2.
+
+Every model forbids unknown keys. Numbers are strict (a quoted "2" or a
+boolean is not a number). Relative paths are resolved against the directory
+of the YAML file when the scenario is loaded with
+:func:`railcosim.scenario.load_scenario`.
+
+Units are in the field names: ``_m`` metres, ``_s`` seconds, ``_mm``
+millimetres, ``_kmh`` km/h, ``_permille`` per mille, ``_J`` joules.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    PrivateAttr,
+    ValidationInfo,
+    field_validator,
+    model_validator,
+)
+
+from ..track import (
+    Curve,
+    Layout,
+    Straight,
+    Track,
+    Transition,
+    layout_from_segments,
+    read_route_csv,
+    speed_for_cant_deficiency,
+    synthesize_alignment,
+)
+from .errors import FieldProblem, Problem, ScenarioError
+
+__all__ = [
+    "CurveSegment",
+    "IrregularitySpec",
+    "Master",
+    "Operation",
+    "Outputs",
+    "Scenario",
+    "Steering",
+    "StraightSegment",
+    "TrackSpec",
+    "TransitionSegment",
+    "VariableStep",
+]
+
+Num = Annotated[float, Field(strict=True, allow_inf_nan=False)]
+PosNum = Annotated[float, Field(strict=True, gt=0, allow_inf_nan=False)]
+NonNegNum = Annotated[float, Field(strict=True, ge=0, allow_inf_nan=False)]
+PosInt = Annotated[int, Field(strict=True, ge=1)]
+
+#: Group names always accepted in ``parameters`` / ``fmus`` (even without instances).
+KNOWN_GROUPS = ("vehicle", "traction", "steering")
+
+_COMPONENT_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.\-]*$")
+
+
+def _scalar(value: Any) -> Any:
+    if isinstance(value, bool | int | float | str) and not (
+        isinstance(value, float) and not math.isfinite(value)
+    ):
+        return value
+    raise ValueError(f"expected a number, true/false or a string, got {type(value).__name__}")
+
+
+ParamValue = Annotated[Any, AfterValidator(_scalar)]
+
+
+def _component_key(value: str) -> str:
+    if not _COMPONENT_RE.match(value):
+        raise ValueError(f"expected a component or group name (letters, digits, _), got {value!r}")
+    return value
+
+
+ComponentKey = Annotated[str, AfterValidator(_component_key)]
+
+
+def _resolve(path: Path | None, info: ValidationInfo) -> Path | None:
+    """Resolve a relative path against the YAML file's directory (validation context)."""
+    if path is None:
+        return None
+    base = (info.context or {}).get("base_dir")
+    path = path.expanduser()
+    if base is not None and not path.is_absolute():
+        path = Path(base) / path
+    return Path(_normpath(path)) if path.is_absolute() else path
+
+
+def _normpath(path: Path) -> str:
+    import os
+
+    return os.path.normpath(path)
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", use_attribute_docstrings=True)
+
+
+# --------------------------------------------------------------------------------------
+# track
+
+
+class _SegmentBase(_Model):
+    length_m: PosNum | None = None
+    """Segment length [m]; give exactly one of length_m and duration_s."""
+    duration_s: PosNum | None = None
+    """Segment length as running time [s] at the operating speed (length = duration x speed)."""
+    grade_permille: Num | None = None
+    """Gradient of this segment [per mille, > 0 uphill]; null = track.grade_permille."""
+
+    @model_validator(mode="after")
+    def _one_length(self) -> _SegmentBase:
+        if (self.length_m is None) == (self.duration_s is None):
+            raise ValueError("expected exactly one of length_m and duration_s")
+        return self
+
+
+class StraightSegment(_SegmentBase):
+    """Straight track: ``{type: straight, length_m | duration_s, grade_permille?}``."""
+
+    type: Literal["straight"]
+    """Segment kind."""
+
+
+class TransitionSegment(_SegmentBase):
+    """Clothoid with linear cant ramp between the neighbouring segments' curvature and cant."""
+
+    type: Literal["transition"]
+    """Segment kind."""
+
+
+class CurveSegment(_SegmentBase):
+    """Circular curve: ``{type: curve, radius_m, cant_mm, direction, length_m | duration_s}``."""
+
+    type: Literal["curve"]
+    """Segment kind."""
+    radius_m: PosNum
+    """Curve radius [m] > 0 (the sense is given by direction)."""
+    cant_mm: Annotated[float, Field(strict=True, ge=0, lt=1500, allow_inf_nan=False)] = 0.0
+    """Applied cant (superelevation of the outer rail) [mm], 0 <= cant < 1500."""
+    direction: Literal["left", "right"] = "left"
+    """'left': curvature > 0 and cant angle > 0 (right rail higher); 'right': both < 0."""
+
+
+Segment = Annotated[StraightSegment | TransitionSegment | CurveSegment, Field(discriminator="type")]
+
+
+class IrregularitySpec(_Model):
+    """Random lateral alignment irregularity (railcosim.track.irregularity)."""
+
+    spectrum: Literal[
+        "ore_b176_low", "ore_b176_high", "fra_1", "fra_2", "fra_3", "fra_4", "fra_5", "fra_6"
+    ]
+    """PSD: ORE B176 low/high disturbance or FRA class 1..6 (TRACK.md b)."""
+    seed: Annotated[int, Field(strict=True, ge=0)]
+    """Seed of the random phases (numpy SeedSequence; same seed, same profile)."""
+    wavelength_min_m: PosNum = 3.0
+    """Shortest wavelength of the synthesized band [m]."""
+    wavelength_max_m: PosNum = 120.0
+    """Longest wavelength of the synthesized band [m]."""
+    components: Annotated[int, Field(strict=True, ge=2)] | None = None
+    """Number of cosines; null = enough for a repetition period >= 2 x track length (>= 1000)."""
+    scale: NonNegNum = 1.0
+    """Amplitude factor (1 = the standard spectrum; variance scales with its square)."""
+
+    @model_validator(mode="after")
+    def _band(self) -> IrregularitySpec:
+        if self.wavelength_max_m <= self.wavelength_min_m:
+            raise ValueError(
+                f"expected wavelength_max_m > wavelength_min_m = {self.wavelength_min_m}, "
+                f"got {self.wavelength_max_m}"
+            )
+        return self
+
+
+class TrackSpec(_Model):
+    """Track geometry: exactly one of ``segments`` and ``route``, optional irregularity."""
+
+    segments: Annotated[list[Segment], Field(min_length=1)] | None = None
+    """Layout as a list of straight / transition / curve segments, in running order."""
+    route: Path | None = None
+    """Route CSV file (distance_m, curvature_1_per_m, cant_m, grade), relative to the YAML."""
+    grade_permille: Num = 0.0
+    """Default gradient of the segments [per mille, > 0 uphill]; not allowed with route."""
+    irregularity: IrregularitySpec | None = None
+    """Lateral alignment irregularity; null = ideal track."""
+    grid_step_m: PosNum | None = None
+    """Sampling grid spacing [m] of the tabulated track; null = min(0.05, lambda_min / 40)."""
+
+    _resolve_route = field_validator("route", mode="after")(_resolve)
+
+    @model_validator(mode="after")
+    def _one_source(self) -> TrackSpec:
+        if (self.segments is None) == (self.route is None):
+            raise ValueError("expected exactly one of segments and route")
+        if self.route is not None and "grade_permille" in self.model_fields_set:
+            raise ValueError(
+                "grade_permille is not allowed with route "
+                "(the grade comes from the route file's grade column)"
+            )
+        return self
+
+
+# --------------------------------------------------------------------------------------
+# operation, steering, master, outputs
+
+
+class Operation(_Model):
+    """Operating speed: exactly one of ``speed_kmh`` and ``cant_deficiency_mm``."""
+
+    speed_kmh: PosNum | None = None
+    """Vehicle speed [km/h], held by the traction speed controller."""
+    cant_deficiency_mm: Num | None = None
+    """Cant deficiency [mm] in the main curve (smallest radius; negative = cant excess);
+    the speed is sqrt(g R (h + h_d) / G)."""
+
+    @model_validator(mode="after")
+    def _one(self) -> Operation:
+        if (self.speed_kmh is None) == (self.cant_deficiency_mm is None):
+            raise ValueError("expected exactly one of speed_kmh and cant_deficiency_mm")
+        return self
+
+
+class Steering(_Model):
+    """Wheelset steering."""
+
+    mode: Literal["passive", "active"]
+    """'passive': no SteeringDrive (tau_steer = 0); 'active': yaw-torque steering on all axles."""
+    strategy: Literal["pure_rolling"] = "pure_rolling"
+    """Position reference of the active steering: pure rolling y* = a r0 / (lambda R) (eq. 4-1)."""
+
+
+class VariableStep(_Model):
+    """Energy-residual (ECCO-style) step-size control."""
+
+    tolerance_J: PosNum  # noqa: N815 - unit suffix
+    """Tolerated coupling energy residual per power bond and step [J]."""
+    min_step_s: PosNum
+    """Smallest macro step [s]."""
+    max_step_s: PosNum
+    """Largest macro step [s]."""
+
+    @model_validator(mode="after")
+    def _order(self) -> VariableStep:
+        if self.min_step_s > self.max_step_s:
+            raise ValueError(
+                f"expected min_step_s <= max_step_s, got {self.min_step_s} > {self.max_step_s}"
+            )
+        return self
+
+
+class Master(_Model):
+    """Co-simulation master settings."""
+
+    step_s: PosNum = 0.001
+    """Macro (communication) step [s]; the initial step when variable_step is set."""
+    stop_time_s: PosNum | None = None
+    """Simulated time [s]; null = until the car body reaches the end of the track."""
+    coupling: Literal["gauss_seidel", "jacobi"] = "gauss_seidel"
+    """Coupling scheme: ordered Gauss-Seidel or parallel Jacobi."""
+    extrapolation: Literal[0, 1] = 0
+    """Order of input extrapolation (0 = hold, 1 = linear)."""
+    iterations: PosInt = 1
+    """Fixed-point iterations per macro step (1 = non-iterative)."""
+    variable_step: VariableStep | None = None
+    """Energy-residual step control; null = fixed step."""
+
+    @model_validator(mode="after")
+    def _bounds(self) -> Master:
+        vs = self.variable_step
+        if vs is not None and not (vs.min_step_s <= self.step_s <= vs.max_step_s):
+            raise ValueError(
+                f"expected variable_step.min_step_s <= step_s <= "
+                f"variable_step.max_step_s, got step_s = {self.step_s}"
+            )
+        return self
+
+
+class Outputs(_Model):
+    """Where and how often results are written."""
+
+    dir: Path | None = None
+    """Output folder, relative to the YAML file; null = out/<name> under the working directory."""
+    decimation: PosInt = 10
+    """Log every decimation-th macro step."""
+
+    _resolve_dir = field_validator("dir", mode="after")(_resolve)
+
+
+# --------------------------------------------------------------------------------------
+# scenario
+
+
+class Scenario(_Model):
+    """One experiment: system, track, operating point, steering, master and outputs.
+
+    Use :func:`railcosim.scenario.load_scenario` to read a YAML file; it
+    resolves relative paths against the file's directory. Derived values:
+    :attr:`speed_mps`, :meth:`segment_lengths_m`, :attr:`track_length_m`,
+    :attr:`stop_time_s`, :attr:`output_dir`, :meth:`build_track`.
+    """
+
+    name: str
+    """Case name, used for the output folder (letters, digits, '_', '-', '.')."""
+    system: Path
+    """SSP system structure (.ssd), relative to the YAML file."""
+    fmus: dict[ComponentKey, Path] = Field(default_factory=dict)
+    """Optional FMU swaps: component (or group) name -> .fmu path, relative to the YAML file."""
+    parameters: dict[ComponentKey, dict[str, ParamValue]] = Field(default_factory=dict)
+    """Parameter values per component name in the .ssd (vehicle, traction1..4, steering1..4)
+    or per group ('traction', 'steering': every instance of that kind); instance values
+    override group values."""
+    track: TrackSpec
+    """Track geometry and irregularity."""
+    operation: Operation
+    """Operating speed."""
+    steering: Steering
+    """Passive or active steering."""
+    master: Master = Field(default_factory=Master)
+    """Co-simulation master settings."""
+    outputs: Outputs = Field(default_factory=Outputs)
+    """Output folder and logging decimation."""
+
+    _speed: float | None = PrivateAttr(default=None)
+    _source: Path | None = PrivateAttr(default=None)
+    _lines: Any = PrivateAttr(default=None)
+
+    _resolve_system = field_validator("system", mode="after")(_resolve)
+
+    @field_validator("fmus", mode="after")
+    @classmethod
+    def _resolve_fmus(cls, value: dict[str, Path], info: ValidationInfo) -> dict[str, Path]:
+        return {k: _resolve(v, info) for k, v in value.items()}  # type: ignore[misc]
+
+    @field_validator("name", mode="after")
+    @classmethod
+    def _name(cls, value: str) -> str:
+        if not _NAME_RE.match(value):
+            raise ValueError(
+                "expected a name of letters, digits, '_', '-' and '.' "
+                f"starting with a letter or digit (it names the output folder), "
+                f"got {value!r}"
+            )
+        return value
+
+    @model_validator(mode="after")
+    def _operating_speed(self) -> Scenario:
+        op = self.operation
+        if op.speed_kmh is not None:
+            self._speed = op.speed_kmh / 3.6
+        elif self.track.segments is not None:
+            main = self.main_curve()
+            if main is None:
+                raise FieldProblem(
+                    ("operation", "cant_deficiency_mm"),
+                    "needs a curve segment in track.segments (the speed follows from the main "
+                    "curve's radius and cant); give operation.speed_kmh instead",
+                )
+            _, radius, cant_m = main
+            assert op.cant_deficiency_mm is not None
+            if cant_m + op.cant_deficiency_mm / 1000.0 <= 0.0:
+                raise FieldProblem(
+                    ("operation", "cant_deficiency_mm"),
+                    f"expected cant + cant deficiency > 0 (cant of the main curve = "
+                    f"{cant_m * 1000:g} mm), got {op.cant_deficiency_mm:g}",
+                )
+            self._speed = float(
+                speed_for_cant_deficiency(radius, cant_m, op.cant_deficiency_mm / 1000.0)
+            )
+        return self
+
+    # ---- derived values ---------------------------------------------------------------
+
+    @property
+    def source(self) -> Path | None:
+        """The YAML file this scenario was loaded from (sweep cases: the sweep file)."""
+        return self._source
+
+    def main_curve(self) -> tuple[int | None, float, float] | None:
+        """(segment index or None for a route, radius [m], cant [m]) of the sharpest curve.
+
+        Segments: the curve with the smallest radius (the first on ties). Route:
+        the row with the largest |curvature| and its |cant|. None without curves.
+        """
+        if self.track.segments is not None:
+            curves = [(i, s) for i, s in enumerate(self.track.segments) if s.type == "curve"]
+            if not curves:
+                return None
+            i, seg = min(curves, key=lambda c: c[1].radius_m)  # type: ignore[union-attr]
+            return i, seg.radius_m, seg.cant_mm / 1000.0  # type: ignore[union-attr]
+        layout = self._route_layout()
+        knots_k = _knot_values(layout.kappa0, layout.kappa1)
+        knots_h = _knot_values(layout.cant0, layout.cant1)
+        j = int(abs(knots_k).argmax())
+        if knots_k[j] == 0.0:
+            return None
+        return None, 1.0 / abs(float(knots_k[j])), abs(float(knots_h[j]))
+
+    @property
+    def speed_mps(self) -> float:
+        """Operating speed [m/s] (from speed_kmh, or from the main curve and cant deficiency)."""
+        if self._speed is None:
+            main = self.main_curve()
+            if main is None:
+                raise self._problem(
+                    ("operation", "cant_deficiency_mm"),
+                    "needs a curve in the route file; give speed_kmh instead",
+                )
+            _, radius, cant_m = main
+            h_d = (self.operation.cant_deficiency_mm or 0.0) / 1000.0
+            if cant_m + h_d <= 0.0:
+                raise self._problem(
+                    ("operation", "cant_deficiency_mm"),
+                    f"expected cant + cant deficiency > 0 (route cant = {cant_m * 1000:g} mm)",
+                )
+            self._speed = float(speed_for_cant_deficiency(radius, cant_m, h_d))
+        return self._speed
+
+    @property
+    def speed_kmh(self) -> float:
+        """Operating speed [km/h]."""
+        return self.speed_mps * 3.6
+
+    def segment_lengths_m(self) -> list[float]:
+        """Segment lengths [m], durations converted at the operating speed."""
+        if self.track.segments is None:
+            raise self._problem(("track", "segments"), "not given (the track is a route file)")
+        v = self.speed_mps
+        return [
+            s.length_m if s.length_m is not None else s.duration_s * v  # type: ignore[operator]
+            for s in self.track.segments
+        ]
+
+    @property
+    def track_length_m(self) -> float:
+        """Total track length [m]."""
+        if self.track.segments is not None:
+            return float(sum(self.segment_lengths_m()))
+        return self._route_layout().length
+
+    @property
+    def stop_time_s(self) -> float:
+        """Simulated time [s]: master.stop_time_s, or track length / speed."""
+        if self.master.stop_time_s is not None:
+            return self.master.stop_time_s
+        return self.track_length_m / self.speed_mps
+
+    @property
+    def output_dir(self) -> Path:
+        """outputs.dir, or <current working directory>/out/<name>."""
+        return self.outputs.dir if self.outputs.dir is not None else Path.cwd() / "out" / self.name
+
+    def build_layout(self) -> Layout:
+        """The exact piecewise-linear track geometry."""
+        if self.track.segments is None:
+            return self._route_layout()
+        default_grade = math.atan(self.track.grade_permille / 1000.0)
+        segs = []
+        for seg, length in zip(self.track.segments, self.segment_lengths_m(), strict=True):
+            grade = None if seg.grade_permille is None else math.atan(seg.grade_permille / 1000.0)
+            if isinstance(seg, CurveSegment):
+                segs.append(
+                    Curve(
+                        length,
+                        radius=seg.radius_m,
+                        cant=seg.cant_mm / 1000.0,
+                        direction=seg.direction,
+                        grade=grade,
+                    )
+                )
+            elif isinstance(seg, TransitionSegment):
+                segs.append(Transition(length, grade=grade))
+            else:
+                segs.append(Straight(length, grade=grade))
+        try:
+            return layout_from_segments(segs, grade=default_grade)
+        except ValueError as exc:
+            raise self._problem(("track", "segments"), str(exc)) from None
+
+    def build_track(self, ds: float | None = None) -> Track:
+        """The sampled :class:`railcosim.track.Track` (segment durations at the operating speed).
+
+        ``ds`` overrides track.grid_step_m.
+        """
+        layout = self.build_layout()
+        irr = None
+        spec = self.track.irregularity
+        if spec is not None:
+            irr = synthesize_alignment(
+                spec.spectrum,
+                spec.seed,
+                wavelength_min_m=spec.wavelength_min_m,
+                wavelength_max_m=spec.wavelength_max_m,
+                n_components=spec.components,
+                track_length_m=layout.length,
+                scale=spec.scale,
+            )
+        return Track(layout, irr, ds=ds if ds is not None else self.track.grid_step_m)
+
+    # ---- files and components ------------------------------------------------------------
+
+    def check_files(self) -> None:
+        """Check that the system, swapped FMUs and route file exist; one error lists all."""
+        missing: list[tuple[tuple[str, ...], Path]] = [(("system",), self.system)]
+        missing += [(("fmus", k), p) for k, p in self.fmus.items()]
+        if self.track.route is not None:
+            missing.append((("track", "route"), self.track.route))
+        problems = [
+            self._make_problem(path, f"file not found: {p}")
+            for path, p in missing
+            if not Path(p).is_file()
+        ]
+        if problems:
+            raise ScenarioError(self._file_label(), problems)
+
+    def resolve_parameters(
+        self, instances: dict[str, str], groups: tuple[str, ...] = KNOWN_GROUPS
+    ) -> dict[str, dict[str, Any]]:
+        """Per-instance parameter values.
+
+        ``instances`` maps each component instance of the system to its kind
+        (e.g. {'vehicle': 'vehicle', 'traction1': 'traction', ...}). Group
+        entries (a kind name) apply to all instances of that kind; instance
+        entries override them. Entries for a group in ``groups`` without
+        instances (e.g. 'steering' in a passive system) are ignored. Unknown
+        names are an error listing the valid ones.
+        """
+        return self._resolve_by_component("parameters", self.parameters, instances, groups)
+
+    def resolve_fmus(
+        self, instances: dict[str, str], groups: tuple[str, ...] = KNOWN_GROUPS
+    ) -> dict[str, Path]:
+        """Per-instance FMU swaps (group names apply to every instance of that kind)."""
+        resolved = self._resolve_by_component(
+            "fmus", {k: {"fmu": v} for k, v in self.fmus.items()}, instances, groups
+        )
+        return {k: v["fmu"] for k, v in resolved.items() if "fmu" in v}
+
+    def _resolve_by_component(
+        self,
+        field: str,
+        entries: dict[str, dict[str, Any]],
+        instances: dict[str, str],
+        groups: tuple[str, ...],
+    ) -> dict[str, dict[str, Any]]:
+        kinds = set(instances.values()) | set(groups)
+        problems = []
+        for key in entries:
+            if key not in instances and key not in kinds:
+                problems.append(
+                    self._make_problem(
+                        (field, key),
+                        "unknown component; expected an instance ("
+                        + ", ".join(sorted(instances))
+                        + ") or a group ("
+                        + ", ".join(sorted(kinds - set(instances)))
+                        + ")",
+                    )
+                )
+        if problems:
+            raise ScenarioError(self._file_label(), problems)
+        out: dict[str, dict[str, Any]] = {}
+        for inst, kind in instances.items():
+            merged: dict[str, Any] = {}
+            if kind != inst and kind in entries:
+                merged.update(entries[kind])
+            merged.update(entries.get(inst, {}))
+            out[inst] = merged
+        return out
+
+    def to_yaml(self) -> str:
+        """The validated scenario as YAML (absolute paths, defaults filled in)."""
+        import yaml
+
+        return yaml.safe_dump(self.model_dump(mode="json"), sort_keys=False)
+
+    # ---- helpers ----------------------------------------------------------------------
+
+    def _route_layout(self) -> Layout:
+        assert self.track.route is not None
+        try:
+            return read_route_csv(self.track.route)
+        except ValueError as exc:
+            raise self._problem(("track", "route"), str(exc)) from None
+
+    def _file_label(self) -> str:
+        return str(self._source) if self._source is not None else f"<scenario {self.name}>"
+
+    def _make_problem(self, path: tuple[str | int, ...], message: str) -> Problem:
+        line = self._lines(path) if self._lines is not None else None
+        return Problem(self._file_label(), line, path, message)
+
+    def _problem(self, path: tuple[str | int, ...], message: str) -> ScenarioError:
+        return ScenarioError(self._file_label(), [self._make_problem(path, message)])
+
+
+def _knot_values(v0: Any, v1: Any) -> Any:
+    import numpy as np
+
+    return np.append(v0, v1[-1])
