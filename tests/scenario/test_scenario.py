@@ -26,7 +26,8 @@ def test_valid_file_loads_with_resolved_paths_and_speed(write) -> None:
     assert sc.system == f.parent / "sys" / "active.ssd"
     assert sc.system.is_absolute()
     assert sc.fmus["vehicle"] == f.parent / "fmus" / "Vehicle.fmu"
-    assert sc.source == f.resolve()
+    assert sc.source == sc.path == f.resolve()
+    assert sc.text == f.read_text()
     assert sc.steering.mode == "active"
     assert sc.master.variable_step is None
     # speed from cant deficiency = track.speed_for_cant_deficiency of the main curve

@@ -42,6 +42,7 @@ def test_expansion_count_order_names_and_links(write) -> None:
     assert sc.speed_mps == pytest.approx(speed_for_cant_deficiency(500.0, 0.15, 0.085))
     # relative paths still resolve against the base file
     assert sc.system == sc.source.parent / "sys" / "active.ssd"
+    assert "name: r500_d85_l0p08" in sc.text  # sweep cases: the validated case as YAML
     # stable: loading again gives the same names in the same order
     assert [n for n, _ in load_sweep(write("sweep2.yaml", SWEEP))] == names
 

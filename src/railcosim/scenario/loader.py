@@ -69,6 +69,7 @@ def load_scenario(path: str | Path) -> Scenario:
     scenario = _validate(
         data, file=display, base_dir=path.resolve().parent, lines=lines, source=path.resolve()
     )
+    scenario._text = path.read_text(encoding="utf-8")
     _ = scenario.speed_mps  # route files: read now, so errors surface at load time
     return scenario
 

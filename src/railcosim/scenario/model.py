@@ -335,6 +335,7 @@ class Scenario(_Model):
     _speed: float | None = PrivateAttr(default=None)
     _source: Path | None = PrivateAttr(default=None)
     _lines: Any = PrivateAttr(default=None)
+    _text: str | None = PrivateAttr(default=None)
 
     _resolve_system = field_validator("system", mode="after")(_resolve)
 
@@ -386,6 +387,17 @@ class Scenario(_Model):
     def source(self) -> Path | None:
         """The YAML file this scenario was loaded from (sweep cases: the sweep file)."""
         return self._source
+
+    @property
+    def path(self) -> Path | None:
+        """Alias of :attr:`source`."""
+        return self._source
+
+    @property
+    def text(self) -> str:
+        """The scenario as YAML text: the file as written for a loaded file, the
+        validated case (:meth:`to_yaml`) for sweep cases and scenarios built in Python."""
+        return self._text if self._text is not None else self.to_yaml()
 
     def main_curve(self) -> tuple[int | None, float, float] | None:
         """(segment index or None for a route, radius [m], cant [m]) of the sharpest curve.
