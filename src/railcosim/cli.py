@@ -35,6 +35,19 @@ def _cmd_build(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_run(args: argparse.Namespace) -> int:
+    from .runner import format_summary, run_scenario
+    from .scenario import load_scenario
+
+    scenario = load_scenario(Path(args.scenario))
+    result = run_scenario(
+        scenario, progress=not args.no_progress, out_dir=Path(args.out) if args.out else None
+    )
+    print(format_summary(result.summary))
+    print(f"wrote {result.mcap} and {result.summary_path}")
+    return 0 if result.summary["status"] == "ok" else 1
+
+
 def _cmd_inspect(args: argparse.Namespace) -> int:
     from .inspect_fmu import describe_fmu
 
@@ -68,6 +81,15 @@ def make_parser() -> argparse.ArgumentParser:
     b.add_argument("--out", metavar="DIR", help="output directory (default: ./fmus)")
     b.add_argument("--no-cache", action="store_true", help="rebuild even if a cached FMU exists")
     b.set_defaults(func=_cmd_build)
+    r = sub.add_parser("run", help="run one scenario: run.mcap and summary.json (energy ledger)")
+    r.add_argument(
+        "scenario", help="scenario file (YAML), e.g. scenarios/r1000_d085_l015_active.yaml"
+    )
+    r.add_argument(
+        "--out", metavar="DIR", help="output folder (default: the scenario's outputs.dir)"
+    )
+    r.add_argument("--no-progress", action="store_true", help="no progress bar")
+    r.set_defaults(func=_cmd_run)
     i = sub.add_parser("inspect", help="print an FMU's variables and capabilities")
     i.add_argument("fmu", nargs="+", help="path of an .fmu file")
     i.set_defaults(func=_cmd_inspect)
@@ -76,10 +98,22 @@ def make_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = make_parser().parse_args(argv)
+    from .cosim import ConnectionCheckError, FMUError, SystemStructureError
+
+    user_errors: tuple[type[BaseException], ...] = (
+        BuildError,
+        FileNotFoundError,
+        SystemStructureError,
+        ConnectionCheckError,
+        FMUError,
+        KeyError,
+        ValueError,
+    )
     try:
         return args.func(args)
-    except (BuildError, FileNotFoundError) as exc:
-        print(f"railcosim {args.command}: error: {exc}", file=sys.stderr)
+    except user_errors as exc:
+        text = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
+        print(f"railcosim {args.command}: error: {text}", file=sys.stderr)
         return 1
 
 

@@ -106,13 +106,15 @@ class NonFiniteGuard:
         self._hi = max((i.out_slice.stop for i in master.instances.values()), default=0)
 
     def check(self, master) -> bool:
-        block = master.mem[self._lo:self._hi]
+        block = master.mem[self._lo : self._hi]
         if np.isfinite(block).all():
             return False
         k = int(np.nonzero(~np.isfinite(block))[0][0])
         inst, var = self._names[k]
-        self.error = (f"non-finite value {block[k]} of '{inst}.{var}' at t={master.t:.6g} s "
-                      "(blow-up); the run was stopped")
+        self.error = (
+            f"non-finite value {block[k]} of '{inst}.{var}' at t={master.t:.6g} s "
+            "(blow-up); the run was stopped"
+        )
         return True
 
     def step(self, t: float, master) -> None:

@@ -1,0 +1,368 @@
+"""The main job: run one scenario end to end (``railcosim run scenario.yaml``).
+
+Steps: build missing or stale FMUs of the project -> read the .ssd -> resolve parameters
+(scenario values, group names ``traction``/``steering``, automatic start-in-equilibrium
+values) -> master with the track as system input -> MCAP log, integrals and peaks as
+observers -> ``run.mcap`` and ``summary.json`` in the output folder. A failing FMU ends the
+run with status ``error``: the MCAP file up to that point and the summary are kept.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from .build import build_fmu, exported_models
+from .build.fmu import model_identifier
+from .cosim import Master, MasterSettings, VariableStep, VehicleTrackInputs, read_ssd
+from .cosim.observers import IntegralObserver, LogObserver, NonFiniteGuard, PeakObserver
+from .log import RunLogger
+
+KWH = 3.6e6
+PROJECT = Path(__file__).resolve().parents[2]
+STRATEGIES = {"pure_rolling": 1, "centre_line": 0, "center_line": 0}
+
+
+class ScenarioRunError(ValueError):
+    """The scenario cannot be run as given (names the file and field)."""
+
+
+@dataclass
+class RunOutput:
+    summary: dict
+    mcap: Path
+    summary_path: Path
+
+
+def ensure_fmus(structure, overrides: dict[str, Path]) -> list[str]:
+    """Build the project FMUs the system uses (cached builds are a hash check)."""
+    modelica = PROJECT / "modelica"
+    if not (modelica / "exports.txt").is_file():
+        return []
+    by_id = {model_identifier(m): m for m in exported_models(modelica)}
+    built = []
+    for name, comp in structure.components.items():
+        fmu = Path(overrides.get(name, comp.source))
+        model = by_id.get(fmu.stem)
+        if model is None or fmu.parent.resolve() != (PROJECT / "fmus").resolve():
+            continue
+        if model not in built:
+            build_fmu(model, [modelica], fmu.parent)
+            built.append(model)
+    return built
+
+
+def _parameter_start(structure, master_slave, name: str, params: dict) -> float:
+    if name in params:
+        return float(params[name])
+    var = master_slave.variables.get(name)
+    if var is None or var.start is None:
+        raise ScenarioRunError(f"vehicle FMU has no parameter '{name}'")
+    return float(var.start)
+
+
+def resolve_parameters(scenario, structure) -> dict[str, dict[str, float]]:
+    """.ssd parameter bindings overridden by the scenario's (group names apply to all
+    instances of a kind: 'traction' -> traction1..4)."""
+    instances = {c: c.rstrip("0123456789") for c in structure.components}
+    out = {c: dict(comp.parameters) for c, comp in structure.components.items()}
+    for comp, values in scenario.resolve_parameters(instances).items():
+        out.setdefault(comp, {}).update({k: float(v) for k, v in values.items()})
+    return {c: p for c, p in out.items() if p}
+
+
+def run_scenario(scenario, *, progress: bool = True, out_dir: Path | None = None) -> RunOutput:
+    """Run ``scenario`` (a loaded railcosim.scenario.Scenario); returns the summary."""
+    wall0 = time.perf_counter()
+    structure = read_ssd(scenario.system)
+    instances = {c: c.rstrip("0123456789") for c in structure.components}
+    overrides = {k: Path(v) for k, v in scenario.resolve_fmus(instances).items()}
+    ensure_fmus(structure, overrides)
+    params = resolve_parameters(scenario, structure)
+    speed = float(scenario.speed_mps)
+    active = scenario.steering.mode == "active"
+    steering = [c for c in structure.components if c.startswith("steering")]
+    track = scenario.build_track()
+    out = Path(out_dir or scenario.output_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    mcap_path, summary_path = out / "run.mcap", out / "summary.json"
+
+    ms = scenario.master
+    vs = None
+    if ms.variable_step is not None:
+        vs = VariableStep(
+            ms.variable_step.tolerance_J, ms.variable_step.min_step_s, ms.variable_step.max_step_s
+        )
+    settings = MasterSettings(
+        step=ms.step_s,
+        coupling=ms.coupling,
+        extrapolation=ms.extrapolation,
+        iterations=ms.iterations,
+        variable_step=vs,
+    )
+    inputs = VehicleTrackInputs(track, speed, 1.0 if active else 0.0)
+    # vehicle starts at speed; drives start with the straight-track resistance torque
+    veh = params.setdefault("vehicle", {})
+    veh.setdefault("v0", speed)
+    master = Master(
+        structure,
+        inputs,
+        settings,
+        fmu_overrides=overrides,
+        parameters=params,
+        where=f"{scenario.path}: ",
+    )
+    try:
+        vslave = master.slave("vehicle")
+
+        def vpar(name: str) -> float:
+            return _parameter_start(structure, vslave, name, veh)
+
+        resistance = vpar("A_davis") + vpar("B_davis") * speed + vpar("C_davis") * speed**2
+        tau0 = resistance * vpar("r0") / 4
+        def has_parameter(comp: str, name: str) -> bool:
+            var = master.slave(comp).variables.get(name)
+            return var is not None and var.causality == "parameter"
+
+        # automatic values only where the (possibly swapped) FMU offers the parameter
+        for c in structure.components:
+            if c.startswith("traction") and has_parameter(c, "tau_wheel_init"):
+                master.parameters.setdefault(c, {}).setdefault("tau_wheel_init", tau0)
+        for c in steering:
+            p = master.parameters.setdefault(c, {})
+            for name, vname in (("lambda", "lambda"), ("r0", "r0"), ("a", "a")):
+                if not has_parameter(c, name):
+                    continue
+                value = vpar(vname)
+                if name in p and not math.isclose(p[name], value, rel_tol=1e-12):
+                    raise ScenarioRunError(
+                        f"{scenario.path}: parameters: {c}.{name} = {p[name]} differs from "
+                        f"vehicle.{vname} = {value}; the pure-rolling reference must use the "
+                        "vehicle's geometry"
+                    )
+                p[name] = value
+            if has_parameter(c, "strategy"):
+                p.setdefault("strategy", STRATEGIES.get(scenario.steering.strategy, 1))
+        stop = ms.stop_time_s
+        if stop is None:
+            lead = vpar("Lc") + vpar("L1")
+            stop = max((track.length - lead) / speed, settings.step)
+        metadata = {
+            "scenario": scenario.name,
+            "system": str(structure.path),
+            "speed_mps": repr(speed),
+            "steering": scenario.steering.mode,
+        }
+        for comp, info in master.fmu_info.items():
+            for k, v in info.items():
+                metadata[f"fmu.{comp}.{k}"] = v
+        logger = RunLogger(
+            mcap_path,
+            scenario_text=scenario.text,
+            scenario_name=scenario.name,
+            ssd_text=structure.text,
+            metadata=metadata,
+            decimation=scenario.outputs.decimation,
+        )
+        power = [
+            (c, v)
+            for c in structure.components
+            if c.startswith("traction")
+            for v in ("P_elec", "P_loss_motor", "P_loss_inverter", "P_loss_gear", "P_loss_supply")
+        ]
+        power += [(c, v) for c in steering for v in ("P_elec", "P_loss")]
+        power += [("vehicle", f"P_contact[{i}]") for i in range(1, 5)]
+        integrals = IntegralObserver(power)
+        peaks = PeakObserver(
+            [("vehicle", f"{b}[{i}]") for i in range(1, 5) for b in ("y_w", "F_flange", "psi_w")]
+        )
+        guard = NonFiniteGuard()
+        master.observers = [LogObserver(logger), integrals, peaks, guard]
+        master.initialize()
+        v_init = master.values("vehicle", ["E_kin", "E_pot", "E_closure"])
+        bar = _progress(stop) if progress else None
+        result = master.run(stop, progress=bar.update if bar else None, stop_condition=guard.check)
+        if bar:
+            bar.close()
+        status, error = result.status, result.error
+        if guard.error:
+            status, error = "error", guard.error
+        vehicle_final = dict(
+            zip(
+                [
+                    "E_kin",
+                    "E_pot",
+                    "E_closure",
+                    "E_drive",
+                    "E_steer",
+                    "E_damp",
+                    "E_resist",
+                    "E_frame",
+                    "v",
+                    "s",
+                ],
+                master.values(
+                    "vehicle",
+                    [
+                        "E_kin",
+                        "E_pot",
+                        "E_closure",
+                        "E_drive",
+                        "E_steer",
+                        "E_damp",
+                        "E_resist",
+                        "E_frame",
+                        "v",
+                        "s",
+                    ],
+                ).tolist(),
+                strict=True,
+            )
+        )
+        e_contact = master.values("vehicle", [f"E_contact[{i}]" for i in range(1, 5)]).tolist()
+        summary = make_summary(
+            scenario,
+            structure,
+            speed,
+            stop,
+            result,
+            status,
+            error,
+            integrals.values,
+            peaks.values,
+            vehicle_final,
+            e_contact,
+            v_init.tolist(),
+            time.perf_counter() - wall0,
+        )
+    finally:
+        master.close()
+    summary_path.write_text(json.dumps(summary, indent=2))
+    return RunOutput(summary, mcap_path, summary_path)
+
+
+def _progress(stop: float):
+    try:
+        from tqdm import tqdm
+    except ImportError:  # pragma: no cover - tqdm is a dependency
+        return None
+
+    class Bar:
+        def __init__(self) -> None:
+            self.bar = tqdm(
+                total=round(stop, 3),
+                unit="s sim",
+                leave=False,
+                bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} s [{elapsed}<{remaining}]",
+            )
+            self.last = 0.0
+
+        def update(self, t: float) -> None:
+            if t - self.last >= 0.05 or t >= stop:
+                self.bar.update(t - self.last)
+                self.last = t
+
+        def close(self) -> None:
+            self.bar.close()
+
+    return Bar()
+
+
+def make_summary(
+    scenario,
+    structure,
+    speed,
+    stop,
+    result,
+    status,
+    error,
+    integrals,
+    peaks,
+    vehicle,
+    e_contact,
+    v_init,
+    wall,
+) -> dict:
+    def integral(comp_prefix: str, var: str) -> float:
+        return sum(v for (c, n), v in integrals.items() if c.startswith(comp_prefix) and n == var)
+
+    traction_in = integral("traction", "P_elec")
+    losses = {
+        k: integral("traction", f"P_loss_{k}") for k in ("motor", "inverter", "gear", "supply")
+    }
+    steering_in = integral("steering", "P_elec")
+    steering_loss = integral("steering", "P_loss")
+    per_axle = {
+        c: v for (c, n), v in integrals.items() if c.startswith("traction") and n == "P_elec"
+    }
+    duration = max(result.t_end, 1e-12)
+    energy = {
+        "traction_input_kWh": traction_in / KWH,
+        "drive_losses_kWh": {k: v / KWH for k, v in losses.items()},
+        "axle_work_kWh": vehicle["E_drive"] / KWH,
+        "contact_dissipation_kWh": [e / KWH for e in e_contact],
+        "contact_dissipation_total_kWh": sum(e_contact) / KWH,
+        "suspension_damping_kWh": vehicle["E_damp"] / KWH,
+        "resistance_work_kWh": vehicle["E_resist"] / KWH,
+        "kinetic_energy_change_kWh": (vehicle["E_kin"] - v_init[0]) / KWH,
+        "potential_energy_change_kWh": (vehicle["E_pot"] - v_init[1]) / KWH,
+        "track_frame_work_kWh": vehicle["E_frame"] / KWH,
+        "steering_input_kWh": steering_in / KWH,
+        "steering_losses_kWh": steering_loss / KWH,
+        "steering_work_on_vehicle_kWh": vehicle["E_steer"] / KWH,
+        "vehicle_closure_error_kWh": (vehicle["E_closure"] - v_init[2]) / KWH,
+    }
+    return {
+        "scenario": scenario.name,
+        "scenario_file": str(scenario.path),
+        "system": str(structure.path),
+        "steering_mode": scenario.steering.mode,
+        "status": status,
+        "error": error,
+        "speed_mps": speed,
+        "stop_time_s": stop,
+        "t_end_s": result.t_end,
+        "steps": result.steps,
+        "rejected_steps": result.rejected_steps,
+        "wall_time_s": wall,
+        "energy": energy,
+        "mean_traction_power_W": {c: v / duration for c, v in per_axle.items()},
+        "peak": {f"{n}": v for (c, n), v in peaks.items()},
+        "bonds": {
+            name: {"energy_out_J": b.energy_a, "energy_in_J": b.energy_b, "residual_J": b.residual}
+            for name, b in result.bonds.items()
+        },
+    }
+
+
+def format_summary(summary: dict) -> str:
+    e = summary["energy"]
+    rows = [
+        ("traction electrical input", e["traction_input_kWh"]),
+        ("  motor losses", e["drive_losses_kWh"]["motor"]),
+        ("  inverter losses", e["drive_losses_kWh"]["inverter"]),
+        ("  gear losses", e["drive_losses_kWh"]["gear"]),
+        ("  supply losses", e["drive_losses_kWh"]["supply"]),
+        ("work at the axles", e["axle_work_kWh"]),
+        ("contact dissipation", e["contact_dissipation_total_kWh"]),
+        ("suspension damping", e["suspension_damping_kWh"]),
+        ("resistance work (A+Bv+Cv^2, grade)", e["resistance_work_kWh"]),
+        ("kinetic energy change", e["kinetic_energy_change_kWh"]),
+        ("steering electrical input", e["steering_input_kWh"]),
+        ("vehicle energy closure error", e["vehicle_closure_error_kWh"]),
+    ]
+    lines = [
+        f"scenario {summary['scenario']} ({summary['steering_mode']}), status "
+        f"{summary['status']}, {summary['t_end_s']:.2f} s simulated in "
+        f"{summary['wall_time_s']:.2f} s"
+    ]
+    if summary.get("error"):
+        lines.append(f"error: {summary['error']}")
+    width = max(len(r[0]) for r in rows)
+    lines += [f"  {name:<{width}}  {value * 1000:12.4f} Wh" for name, value in rows]
+    residual = max((abs(b["residual_J"]) for b in summary["bonds"].values()), default=0.0)
+    lines.append(f"  {'largest bond energy residual':<{width}}  {residual:12.4f} J")
+    return "\n".join(lines)

@@ -1,0 +1,133 @@
+"""The main job end to end: `railcosim run` on the thesis case R = 1000 m, 85 mm, lambda 0.15."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from railcosim.build import build_fmu
+from railcosim.cli import main
+from railcosim.log import read_run
+
+ROOT = Path(__file__).resolve().parents[2]
+SCENARIOS = ROOT / "scenarios"
+Y_STAR = -0.7465 * 0.4575 / (0.15 * 1000)  # pure rolling, R = 1000 m, lambda 0.15
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    out = {}
+    for kind in ("active", "passive"):
+        folder = tmp_path_factory.mktemp(kind)
+        code = main(["run", str(SCENARIOS / f"r1000_d085_l015_{kind}.yaml"), "--out", str(folder),
+                     "--no-progress"])
+        assert code == 0
+        out[kind] = (folder, json.loads((folder / "summary.json").read_text()),
+                     read_run(folder / "run.mcap"))
+    return out
+
+
+def curve_part(df):
+    # 2 s straight + 3 s transition: the constant curve runs from 5 s to 19 s
+    return df[(df.index > 9.0) & (df.index < 18.0)]
+
+
+def test_mcap_lists_channels_with_schemas_and_the_key_signals(runs):
+    folder, summary, run = runs["active"]
+    assert run.complete and run.status == "ok"
+    expected = {"/fmu/vehicle", "/master"} | {f"/fmu/traction{i}" for i in range(1, 5)} | {
+        f"/fmu/steering{i}" for i in range(1, 5)}
+    assert expected <= set(run.channels)
+    vehicle = run.channels["/fmu/vehicle"]
+    for i in range(1, 5):
+        assert f"y_w[{i}]" in vehicle and f"psi_w[{i}]" in vehicle
+        assert "tau_yaw" in run.channels[f"/fmu/steering{i}"]
+    assert run.units["/fmu/vehicle"]["y_w[1]"] == "m"
+    assert "scenario.yaml" in run.attachments and "system.ssd" in run.attachments
+    assert run.metadata["run"]["scenario"] == "r1000_d085_l015_active"
+    assert run.metadata["run"]["fmu.vehicle.guid"].startswith("{")
+    assert vehicle.index[-1] == pytest.approx(summary["t_end_s"], abs=0.011)
+
+
+def test_active_wheelsets_settle_at_the_pure_rolling_displacement(runs):
+    vehicle = curve_part(runs["active"][2].channels["/fmu/vehicle"])
+    for i in (1, 2, 3, 4):
+        y = vehicle[f"y_w[{i}]"].to_numpy()
+        assert np.all(np.abs(y / Y_STAR - 1) < 0.10), (i, y.min(), y.max())
+
+
+def test_passive_wheelsets_do_not(runs):
+    vehicle = curve_part(runs["passive"][2].channels["/fmu/vehicle"])
+    for i in (1, 3):  # leading wheelsets of both bogies
+        y = vehicle[f"y_w[{i}]"].to_numpy()
+        assert not np.all(np.abs(y / Y_STAR - 1) < 0.10)
+        assert abs(np.mean(y) / Y_STAR - 1) > 0.5
+
+
+def test_summary_has_energies_and_bond_residuals(runs):
+    for kind in ("active", "passive"):
+        _, summary, run = runs[kind]
+        assert summary["status"] == "ok"
+        e = summary["energy"]
+        assert e["traction_input_kWh"] > 0.5
+        assert e["contact_dissipation_total_kWh"] > 0
+        for i in range(1, 5):
+            bond = summary["bonds"][f"axle{i}"]
+            assert abs(bond["residual_J"]) < 1e-3 * bond["energy_out_J"]
+        master = run.channels["/master"]
+        assert "bond_residual.axle1" in master
+        assert master["bond_residual.axle1"].iloc[-1] == pytest.approx(
+            summary["bonds"]["axle1"]["residual_J"], abs=abs(summary["bonds"]["axle1"]["residual_J"]) * 0.1 + 1e-3)
+    active, passive = runs["active"][1]["energy"], runs["passive"][1]["energy"]
+    assert active["steering_input_kWh"] > 0 and passive["steering_input_kWh"] == 0
+    # active steering removes most of the contact dissipation
+    assert active["contact_dissipation_total_kWh"] < 0.2 * passive["contact_dissipation_total_kWh"]
+
+
+def _scenario_with(tmp_path: Path, extra: str, name: str) -> Path:
+    text = (SCENARIOS / "example_short.yaml").read_text()
+    text = text.replace("../orchestrator/", f"{ROOT / 'orchestrator'}/")
+    text = "\n".join(ln for ln in text.splitlines() if not ln.startswith("name:"))
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(f"name: {name}\n{text}\n{extra}\n")
+    return path
+
+
+def test_swapping_an_fmu_with_the_same_interface_runs(tmp_path):
+    copy = tmp_path / "MyTraction.fmu"
+    shutil.copyfile(build_fmu("RailCoSim.TractionDrive", [ROOT / "modelica"], tmp_path / "b").fmu,
+                    copy)
+    scenario = _scenario_with(tmp_path, f"fmus: {{traction2: {copy}}}", "swap_ok")
+    assert main(["run", str(scenario), "--out", str(tmp_path / "out"), "--no-progress"]) == 0
+    run = read_run(tmp_path / "out" / "run.mcap")
+    assert run.metadata["run"]["fmu.traction2.fmu"] == str(copy)
+
+
+def test_swapping_in_an_fmu_that_lacks_a_connected_variable_is_refused(tmp_path, capsys):
+    shaft = build_fmu("RailCoSim.Examples.DrivenShaft", [ROOT / "modelica"], tmp_path / "b").fmu
+    scenario = _scenario_with(tmp_path, f"fmus: {{traction2: {shaft}}}", "swap_bad")
+    out = tmp_path / "out"
+    assert main(["run", str(scenario), "--out", str(out), "--no-progress"]) == 1
+    err = capsys.readouterr().err
+    assert "FMU 'DrivenShaft.fmu' of 'traction2' has no variable 'tau_wheel'" in err
+    assert "passive.ssd:" in err  # the .ssd line of the connection
+    assert not (out / "run.mcap").exists()  # refused before the run
+
+
+def test_fmu_failure_mid_run_keeps_a_readable_log_and_records_it(tmp_path):
+    failing = build_fmu("RunTests.FailingTraction", [Path(__file__).parent / "models"],
+                        tmp_path / "b").fmu
+    scenario = _scenario_with(tmp_path, f"fmus: {{traction3: {failing}}}", "failing")
+    out = tmp_path / "out"
+    assert main(["run", str(scenario), "--out", str(out), "--no-progress"]) == 1
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["status"] == "error"
+    assert "traction3" in summary["error"] and "tau_wheel" in summary["error"]
+    assert 0.9 < summary["t_end_s"] < 1.1
+    run = read_run(out / "run.mcap")
+    assert run.status == "error"
+    assert run.channels["/fmu/vehicle"].index[-1] > 0.8  # logged up to the failure
