@@ -80,8 +80,9 @@ def test_summary_has_energies_and_bond_residuals(runs):
             assert abs(bond["residual_J"]) < 1e-3 * bond["energy_out_J"]
         master = run.channels["/master"]
         assert "bond_residual.axle1" in master
+        residual = summary["bonds"]["axle1"]["residual_J"]  # logged every 10th step
         assert master["bond_residual.axle1"].iloc[-1] == pytest.approx(
-            summary["bonds"]["axle1"]["residual_J"], abs=abs(summary["bonds"]["axle1"]["residual_J"]) * 0.1 + 1e-3)
+            residual, abs=0.1 * abs(residual) + 1e-3)
     active, passive = runs["active"][1]["energy"], runs["passive"][1]["energy"]
     assert active["steering_input_kWh"] > 0 and passive["steering_input_kWh"] == 0
     # active steering removes most of the contact dissipation
