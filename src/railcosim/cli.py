@@ -48,6 +48,28 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return 0 if result.summary["status"] == "ok" else 1
 
 
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from .sweep import run_sweep
+
+    result = run_sweep(
+        Path(args.sweep),
+        workers=args.workers,
+        scheduler=args.scheduler,
+        out=Path(args.out) if args.out else None,
+        progress=not args.no_progress,
+    )
+    print(
+        f"{result.cases} cases ({result.ran} run, {result.skipped} already done) in "
+        f"{result.wall_time:.1f} s; results: {result.parquet}, {result.csv}"
+    )
+    if result.failed:
+        print(
+            f"{len(result.failed)} failed: {', '.join(result.failed)} (see "
+            f"{result.folder / 'cases'}/<case>/summary.json or error.txt)"
+        )
+    return 0 if not result.failed else 1
+
+
 def _cmd_inspect(args: argparse.Namespace) -> int:
     from .inspect_fmu import describe_fmu
 
@@ -90,6 +112,15 @@ def make_parser() -> argparse.ArgumentParser:
     )
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     r.set_defaults(func=_cmd_run)
+    w = sub.add_parser("sweep", help="run the cases of a sweep file; results table and report")
+    w.add_argument("sweep", help="sweep file (YAML), e.g. scenarios/thesis_matrix.yaml")
+    w.add_argument("--workers", type=int, default=2, help="local worker processes (default 2)")
+    w.add_argument(
+        "--scheduler", metavar="ADDRESS", help="Dask scheduler address (tcp://host:port)"
+    )
+    w.add_argument("--out", metavar="DIR", help="output folder (default: out/<sweep name>)")
+    w.add_argument("--no-progress", action="store_true", help="no progress bar")
+    w.set_defaults(func=_cmd_sweep)
     i = sub.add_parser("inspect", help="print an FMU's variables and capabilities")
     i.add_argument("fmu", nargs="+", help="path of an .fmu file")
     i.set_defaults(func=_cmd_inspect)

@@ -92,6 +92,13 @@ def cache_key(model_name: str, sources: list[Path], options: dict) -> str:
     return h.hexdigest()
 
 
+def _atomic_copy(src: Path, target: Path) -> None:
+    """Copy so that readers of ``target`` never see a partly written FMU."""
+    tmp = target.with_name(f".{target.name}.{os.getpid()}.tmp")
+    shutil.copyfile(src, tmp)
+    os.replace(tmp, target)
+
+
 def _compile(src_dir: Path, identifier: str, out_so: Path, optimize: str) -> None:
     gcc = shutil.which("gcc")
     if gcc is None:
@@ -146,7 +153,7 @@ def build_fmu(
     cached = cache_dir() / key[:2] / key / f"{identifier}.fmu"
     stats_file = cached.with_suffix(".json")
     if use_cache and cached.exists():
-        shutil.copyfile(cached, target)
+        _atomic_copy(cached, target)
         stats = json.loads(stats_file.read_text()) if stats_file.exists() else {}
         return BuildResult(model_name, target, True, time.perf_counter() - t0, stats)
 
@@ -174,7 +181,7 @@ def build_fmu(
             for path in sorted(root.rglob("*")):
                 if path.is_file() and path != tmp_fmu:
                     zf.write(path, path.relative_to(root).as_posix())
-        shutil.copyfile(tmp_fmu, target)
+        _atomic_copy(tmp_fmu, target)
         stats = dict(gen.stats, platform=platform.machine(), build_seconds=time.perf_counter() - t0)
         if use_cache:
             cached.parent.mkdir(parents=True, exist_ok=True)

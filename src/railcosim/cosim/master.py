@@ -105,6 +105,7 @@ class _Instance:
     in_vals: object
     in_slice: slice
     in_src: np.ndarray  # indices into mem of each input's source
+    in_view: np.ndarray | None = None  # mem[in_slice], the instance's inputs
 
 
 @dataclass
@@ -324,6 +325,7 @@ class Master:
                 slice(in_offset, in_offset + len(ins)),
                 np.array(in_src[name], dtype=np.intp),
             )
+            self.instances[name].in_view = self.mem[in_offset : in_offset + len(ins)]
             in_offset += len(ins)
         order = self.settings.order or list(self._slaves)
         unknown = [n for n in order if n not in self.instances]
@@ -355,6 +357,10 @@ class Master:
         in_lo, in_hi = offset, offset + n_in
         self._bond_held = (self._bond_idx >= in_lo) & (self._bond_idx < in_hi)
         self._mem_prev = self.mem.copy()
+        nb = len(st.bonds)
+        self._b_now, self._b_start = np.zeros((nb, 4)), np.zeros((nb, 4))
+        self._b_ea, self._b_eb = np.zeros(nb), np.zeros(nb)
+        self.bond_energy_a, self.bond_energy_b = np.zeros(nb), np.zeros(nb)
         self._in_prev = np.zeros(n_in)
         self._in_sl = slice(offset, offset + n_in)
         self.system_inputs.bind(self)
@@ -385,7 +391,7 @@ class Master:
         while iterations < max_iterations:
             iterations += 1
             for inst in self.instances.values():
-                np.take(self.mem, inst.in_src, out=self.mem[inst.in_slice])
+                self.mem.take(inst.in_src, out=inst.in_view)
                 inst.slave.set(inst.in_vrs, inst.in_vals, len(inst.in_names), t0)
             for inst in self.instances.values():
                 inst.slave.get(inst.out_vrs, inst.out_vals, len(inst.out_names), t0)
@@ -405,8 +411,8 @@ class Master:
 
     # ------------------------------------------------------------------ stepping
     def _transfer(self, inst: _Instance, h: float) -> None:
-        target = self.mem[inst.in_slice]
-        np.take(self.mem, inst.in_src, out=target)
+        target = inst.in_view
+        self.mem.take(inst.in_src, out=target)
         if self.settings.extrapolation == 1 and self.steps > 0:
             prev = self._in_prev[
                 inst.in_slice.start - self._in_sl.start : inst.in_slice.stop - self._in_sl.start
@@ -432,14 +438,20 @@ class Master:
                 s.do_step(t, h)
                 s.get(inst.out_vrs, inst.out_vals, len(inst.out_names), t + h)
 
-    def _bond_step(self, h: float) -> np.ndarray:
+    def _bond_step(self, h: float) -> tuple[np.ndarray, np.ndarray]:
         """Energy through each bond in the last step, side a and side b (trapezoid) [J]."""
-        i = self._bond_idx
-        now = self.mem[i]
-        start = np.where(self._bond_held, now, self._mem_prev[i])
-        pa = now[:, 0] * now[:, 1] + start[:, 0] * start[:, 1]
-        pb = now[:, 2] * now[:, 3] + start[:, 2] * start[:, 3]
-        return 0.5 * h * pa, 0.5 * h * pb
+        now, start = self._b_now, self._b_start
+        self.mem.take(self._bond_idx, out=now)
+        self._mem_prev.take(self._bond_idx, out=start)
+        np.copyto(start, now, where=self._bond_held)  # held inputs: start value = now
+        ea, eb = self._b_ea, self._b_eb
+        np.multiply(now[:, 0], now[:, 1], out=ea)
+        ea += start[:, 0] * start[:, 1]
+        ea *= 0.5 * h
+        np.multiply(now[:, 2], now[:, 3], out=eb)
+        eb += start[:, 2] * start[:, 3]
+        eb *= 0.5 * h
+        return ea, eb
 
     def _save_states(self) -> list:
         return [inst.slave.get_state() for inst in self.order]
@@ -476,7 +488,6 @@ class Master:
         self._h_prev = self.h
         t0 = self.t
         n_fixed = 0
-        self.residual_last = np.zeros(len(self.bonds))
         try:
             while self.t < stop_time - 1e-12 * max(1.0, abs(stop_time)):
                 if vs is None:
@@ -508,10 +519,8 @@ class Master:
                 finally:
                     if states is not None:
                         self._free(states)
-                for book, a, b in zip(self.bonds, ea, eb, strict=True):
-                    book.energy_a += a
-                    book.energy_b += b
-                self.residual_last = ea - eb
+                self.bond_energy_a += ea
+                self.bond_energy_b += eb
                 self._h_prev = h
                 np.copyto(self._in_prev, self.mem[self._in_sl])
                 self.steps += 1
@@ -531,6 +540,8 @@ class Master:
         except KeyboardInterrupt:
             status, error = "interrupted", "interrupted by the user"
         finally:
+            for book, a, b in zip(self.bonds, self.bond_energy_a, self.bond_energy_b, strict=True):
+                book.energy_a, book.energy_b = float(a), float(b)
             for obs in self.observers:
                 obs.finish(self, status, error)
         return RunResult(

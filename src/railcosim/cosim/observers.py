@@ -33,13 +33,12 @@ class LogObserver:
     def step(self, t: float, master) -> None:
         for handle, values in self._channels:
             self.logger.log(handle, t, values)
-        mv = self._master_values
+        mv, nb = self._master_values, self._nb
         mv[0] = master.last_h
         mv[1] = master.steps
         mv[2] = master.rejected
-        for k, book in enumerate(master.bonds):
-            mv[3 + k] = book.residual
-            mv[3 + self._nb + k] = book.energy_a
+        np.subtract(master.bond_energy_a, master.bond_energy_b, out=mv[3 : 3 + nb])
+        mv[3 + nb : 3 + 2 * nb] = master.bond_energy_a
         self.logger.log(self._master, t, mv)
 
     def finish(self, master, status: str, error: str | None) -> None:
@@ -62,9 +61,12 @@ class IntegralObserver:
         self._now = np.zeros(len(present))
 
     def step(self, t: float, master) -> None:
-        np.take(master.mem, self._idx, out=self._now)
-        self._acc += 0.5 * master.last_h * (self._now + self._prev)
-        self._prev[:] = self._now
+        now, prev = self._now, self._prev
+        master.mem.take(self._idx, out=now)
+        prev += now
+        prev *= 0.5 * master.last_h
+        self._acc += prev
+        prev[:] = now
 
     def finish(self, master, status: str, error: str | None) -> None:
         self.values = dict(zip(self._keys, self._acc.tolist(), strict=True))
@@ -84,7 +86,7 @@ class PeakObserver:
         self._now = np.zeros(len(self._keys))
 
     def step(self, t: float, master) -> None:
-        np.take(master.mem, self._idx, out=self._now)
+        master.mem.take(self._idx, out=self._now)
         np.abs(self._now, out=self._now)
         np.maximum(self._peak, self._now, out=self._peak)
 

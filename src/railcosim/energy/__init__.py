@@ -1,0 +1,5 @@
+"""Energy ledger of a run: where every kWh of traction input went (SPEC §8)."""
+
+from .ledger import LedgerInputs, build_ledger, format_ledger
+
+__all__ = ["LedgerInputs", "build_ledger", "format_ledger"]

@@ -1,0 +1,132 @@
+"""Energy ledger of one run (kWh), with its closure error.
+
+Sources: traction electrical input (sum over the drives, from the supply) and steering
+electrical input. Sinks: drive losses (motor, inverter, gear, supply resistance), steering
+actuator losses, energy stored in the drives' fields and DC links (change), contact-patch
+dissipation per wheelset (tread; flange contact is an elastic spring in the model, so it
+stores but does not dissipate), suspension damping, work against aerodynamic, mechanical
+(A + B v) and grade resistance, change of kinetic energy (translation, wheelset spin incl.
+drive inertia, lateral and yaw motion) and of potential energy (suspension and flange
+springs, gravitational stiffness), minus the work of the track-frame terms (centrifugal
+and cant components, rotation of the frame with the curve), and the coupling residuals of
+the power bonds (energy that left one FMU but did not arrive at the other because of the
+communication step). Closure error = sources - sinks, absolute and relative to the
+traction input. Each FMU integrates its own terms where it can (the vehicle's energies
+are FMU states); the master integrates electrical powers by the trapezoid rule.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+KWH = 3.6e6
+
+
+@dataclass
+class LedgerInputs:
+    """Energies of one run in J (start-to-end changes for stored quantities)."""
+
+    traction_input: float
+    drive_losses: dict[str, float]  # motor, inverter, gear, supply
+    drive_stored_change: float
+    steering_input: float
+    steering_losses: float
+    steering_stored_change: float
+    contact: list[float]  # per wheelset
+    damping: float
+    resistance: dict[str, float]  # aerodynamic, mechanical, grade
+    kinetic_change: float
+    potential_change: float
+    frame_work: float
+    bond_residuals: dict[str, float] = field(default_factory=dict)
+    mean_traction_power: dict[str, float] = field(default_factory=dict)  # W per drive
+    peak: dict[str, float] = field(default_factory=dict)
+
+
+def build_ledger(e: LedgerInputs) -> dict:
+    """The ledger as a JSON-ready dict (kWh; powers W; peaks in SI units)."""
+    sinks = {
+        "drive_losses": sum(e.drive_losses.values()),
+        "drive_stored_change": e.drive_stored_change,
+        "steering_losses": e.steering_losses,
+        "steering_stored_change": e.steering_stored_change,
+        "contact_dissipation": sum(e.contact),
+        "suspension_damping": e.damping,
+        "resistance_work": sum(e.resistance.values()),
+        "kinetic_energy_change": e.kinetic_change,
+        "potential_energy_change": e.potential_change,
+        "track_frame_work": -e.frame_work,
+        "bond_residuals": sum(e.bond_residuals.values()),
+    }
+    sources = e.traction_input + e.steering_input
+    closure = sources - sum(sinks.values())
+    relative = closure / e.traction_input if e.traction_input else float("nan")
+    k = 1.0 / KWH
+    return {
+        "unit": "kWh",
+        "traction_input": e.traction_input * k,
+        "steering_input": e.steering_input * k,
+        "drive_losses": {n: v * k for n, v in e.drive_losses.items()},
+        "drive_losses_total": sinks["drive_losses"] * k,
+        "drive_stored_change": e.drive_stored_change * k,
+        "steering_losses": e.steering_losses * k,
+        "steering_stored_change": e.steering_stored_change * k,
+        "contact_dissipation": {
+            "per_wheelset": [c * k for c in e.contact],
+            "tread": sum(e.contact) * k,
+            "flange": 0.0,
+            "total": sum(e.contact) * k,
+        },
+        "suspension_damping": e.damping * k,
+        "resistance_work": {
+            **{n: v * k for n, v in e.resistance.items()},
+            "total": sinks["resistance_work"] * k,
+        },
+        "kinetic_energy_change": e.kinetic_change * k,
+        "potential_energy_change": e.potential_change * k,
+        "track_frame_work": e.frame_work * k,
+        "bond_residuals": {n: v * k for n, v in e.bond_residuals.items()},
+        "closure_error": closure * k,
+        "closure_error_relative": relative,
+        "mean_traction_power_W": dict(e.mean_traction_power),
+        "peak": dict(e.peak),
+    }
+
+
+def format_ledger(ledger: dict) -> str:
+    """Plain-text table of a ledger (Wh)."""
+    wh = 1000.0
+    rows = [
+        ("traction electrical input", ledger["traction_input"]),
+        ("steering electrical input", ledger["steering_input"]),
+        ("drive losses", ledger["drive_losses_total"]),
+    ]
+    rows += [(f"  {n}", v) for n, v in ledger["drive_losses"].items()]
+    rows += [
+        ("drive stored energy change", ledger["drive_stored_change"]),
+        ("steering losses", ledger["steering_losses"]),
+        ("contact dissipation", ledger["contact_dissipation"]["total"]),
+    ]
+    rows += [
+        (f"  wheelset {i}", v)
+        for i, v in enumerate(ledger["contact_dissipation"]["per_wheelset"], start=1)
+    ]
+    rows += [
+        ("suspension damping", ledger["suspension_damping"]),
+        ("resistance work", ledger["resistance_work"]["total"]),
+    ]
+    rows += [(f"  {n}", v) for n, v in ledger["resistance_work"].items() if n != "total"]
+    rows += [
+        ("kinetic energy change", ledger["kinetic_energy_change"]),
+        ("potential energy change", ledger["potential_energy_change"]),
+        ("track-frame work (source)", ledger["track_frame_work"]),
+        ("bond residuals", sum(ledger["bond_residuals"].values())),
+        ("closure error", ledger["closure_error"]),
+    ]
+    width = max(len(n) for n, _ in rows)
+    lines = [f"  {n:<{width}}  {v * wh:14.4f} Wh" for n, v in rows]
+    lines.append(
+        f"  {'closure error / traction input':<{width}}  "
+        f"{ledger['closure_error_relative'] * 100:14.5f} %"
+    )
+    return "\n".join(lines)

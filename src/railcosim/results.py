@@ -1,0 +1,118 @@
+"""The results table of a sweep: one row per case, flat columns (Parquet and CSV).
+
+Columns (energies in kWh, powers in W, lengths in m, forces in N):
+
+- ``case``, ``status``, ``error``, ``run_dir`` (folder with run.mcap and summary.json),
+  ``scenario_file``, ``steering_mode``, ``speed_mps``, ``t_end_s``, ``wall_time_s``
+- one column per varied field, named by its dotted path (e.g. ``track.segments[2].radius_m``,
+  ``operation.cant_deficiency_mm``, ``parameters.vehicle.lambda``, ``steering.mode``), plus
+  the convenience columns ``radius_m``, ``cant_deficiency_mm``, ``lambda``, ``mode`` when the
+  scenario defines them
+- every number of the summary's energy ledger, flattened with ``_`` (``energy_traction_input_kWh``,
+  ``energy_drive_losses_kWh_motor``, ``energy_contact_dissipation_kWh_1`` .. ``_4`` ...)
+- ``mean_traction_power_W_traction1`` .. ``_traction4``, ``peak_y_w[1]`` .. , ``peak_F_flange[1]`` ..,
+  ``bond_residual_J_axle1`` ..
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+
+def _flatten(prefix: str, value: Any, out: dict[str, Any]) -> None:
+    if isinstance(value, dict):
+        for k, v in value.items():
+            _flatten(f"{prefix}_{k}" if prefix else str(k), v, out)
+    elif isinstance(value, (list, tuple)):
+        for k, v in enumerate(value, start=1):
+            _flatten(f"{prefix}_{k}", v, out)
+    else:
+        out[prefix] = value
+
+
+def results_row(
+    case: str,
+    varied: dict[str, Any],
+    summary: dict | None,
+    run_dir: Path,
+    scenario=None,
+    error: str | None = None,
+) -> dict[str, Any]:
+    """One row of the results table for a finished (or failed) case."""
+    row: dict[str, Any] = {"case": case, "run_dir": str(run_dir)}
+    for k, v in varied.items():
+        row[k] = v if not isinstance(v, (list, tuple)) else ",".join(map(str, v))
+    if scenario is not None:
+        row["radius_m"] = _main_radius(scenario)
+        row["cant_deficiency_mm"] = getattr(scenario.operation, "cant_deficiency_mm", None)
+        row["lambda"] = (scenario.parameters or {}).get("vehicle", {}).get("lambda")
+        row["mode"] = scenario.steering.mode
+    if summary is None:
+        row["status"] = "error"
+        row["error"] = error or "no summary"
+        return row
+    for key in (
+        "status",
+        "error",
+        "scenario_file",
+        "steering_mode",
+        "speed_mps",
+        "t_end_s",
+        "wall_time_s",
+        "steps",
+    ):
+        row[key] = summary.get(key)
+    _flatten("energy", summary.get("energy", {}), row)
+    _flatten("mean_traction_power_W", summary.get("mean_traction_power_W", {}), row)
+    for name, value in summary.get("peak", {}).items():
+        row[f"peak_{name}"] = value
+    for name, bond in summary.get("bonds", {}).items():
+        row[f"bond_residual_J_{name}"] = bond.get("residual_J")
+    if row.get("error") is None:
+        row["error"] = ""
+    return row
+
+
+def _main_radius(scenario) -> float | None:
+    radii = [getattr(s, "radius_m", None) for s in (scenario.track.segments or [])]
+    radii = [r for r in radii if r]
+    return min(radii) if radii else None
+
+
+def write_table(
+    rows: list[dict[str, Any]], folder: Path, stem: str = "results"
+) -> tuple[Path, Path]:
+    """Write ``results.parquet`` and ``results.csv``; returns both paths."""
+    import pandas as pd
+
+    folder.mkdir(parents=True, exist_ok=True)
+    df = pd.DataFrame(rows)
+    if "case" in df:
+        df = df.sort_values("case").reset_index(drop=True)
+    for col in df.columns:  # parquet wants one type per column
+        if df[col].dtype == object:
+            values = [
+                v for v in df[col] if v is not None and not (isinstance(v, float) and math.isnan(v))
+            ]
+            if values and all(isinstance(v, (int, float)) for v in values):
+                df[col] = pd.to_numeric(df[col])
+            else:
+                df[col] = df[col].astype("string")
+    parquet, csv = folder / f"{stem}.parquet", folder / f"{stem}.csv"
+    df.to_parquet(parquet, index=False)
+    df.to_csv(csv, index=False)
+    return parquet, csv
+
+
+def read_table(path: Path):
+    """Read a results table (``.parquet`` or ``.csv``, or a folder containing results.parquet)."""
+    import pandas as pd
+
+    path = Path(path)
+    if path.is_dir():
+        path = path / "results.parquet"
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: results table not found (run `railcosim sweep` first)")
+    return pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
