@@ -10,8 +10,8 @@ Columns (energies in kWh, powers in W, lengths in m, forces in N):
   scenario defines them
 - every number of the summary's energy ledger, flattened with ``_`` (``energy_traction_input_kWh``,
   ``energy_drive_losses_kWh_motor``, ``energy_contact_dissipation_kWh_1`` .. ``_4`` ...)
-- ``mean_traction_power_W_traction1`` .. ``_traction4``, ``peak_y_w[1]`` .. , ``peak_F_flange[1]`` ..,
-  ``bond_residual_J_axle1`` ..
+- ``mean_traction_power_W_traction1`` .. ``_traction4``, ``peak_y_w[1]`` ..,
+  ``peak_F_flange[1]`` .., ``bond_residual_J_axle1`` ..
 """
 
 from __future__ import annotations

@@ -117,7 +117,8 @@ def run_sweep(
             bar.update(1)
 
     if todo and scheduler:
-        from dask.distributed import Client, as_completed as dask_completed
+        from dask.distributed import Client
+        from dask.distributed import as_completed as dask_completed
 
         with Client(scheduler) as client:
             futures = [
