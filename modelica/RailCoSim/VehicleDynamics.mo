@@ -91,6 +91,9 @@ model VehicleDynamics "Rail vehicle: car body, two bogie frames, four solid-axle
   output RailCoSim.SI.Energy E_steer(start = 0, fixed = true) "work of the steering actuators";
   output RailCoSim.SI.Energy E_damp(start = 0, fixed = true) "energy dissipated in the suspension dampers";
   output RailCoSim.SI.Energy E_resist(start = 0, fixed = true) "work against resistance and grade";
+  output RailCoSim.SI.Energy E_aero(start = 0, fixed = true) "work against aerodynamic resistance C v^2";
+  output RailCoSim.SI.Energy E_mech(start = 0, fixed = true) "work against mechanical resistance A + B v";
+  output RailCoSim.SI.Energy E_grade(start = 0, fixed = true) "work against the grade M g sin(grade)";
   output RailCoSim.SI.Energy E_frame(start = 0, fixed = true) "work of the track-frame terms";
   output RailCoSim.SI.Energy E_net "initial stored energy plus all work in minus all dissipation";
   output RailCoSim.SI.Energy E_kin "kinetic energy: translation, spin, lateral and yaw motion";
@@ -278,6 +281,9 @@ equation
   der(E_steer) = P_steer;
   der(E_damp) = P_damp;
   der(E_resist) = P_resist;
+  der(E_aero) = F_aero*V;
+  der(E_mech) = F_mech*V;
+  der(E_grade) = F_grade*V;
   der(E_frame) = P_frame;
   der(E_net) = P_drive + P_steer + P_frame - (P_contact[1] + P_contact[2] + P_contact[3] + P_contact[4]) - P_damp - P_resist;
   E_kin = 0.5*M*V^2

@@ -19,6 +19,7 @@ from .build import build_fmu, exported_models
 from .build.fmu import model_identifier
 from .cosim import Master, MasterSettings, VariableStep, VehicleTrackInputs, read_ssd
 from .cosim.observers import IntegralObserver, LogObserver, NonFiniteGuard, PeakObserver
+from .energy import LedgerInputs, build_ledger
 from .log import RunLogger
 
 KWH = 3.6e6
@@ -123,6 +124,7 @@ def run_scenario(scenario, *, progress: bool = True, out_dir: Path | None = None
 
         resistance = vpar("A_davis") + vpar("B_davis") * speed + vpar("C_davis") * speed**2
         tau0 = resistance * vpar("r0") / 4
+
         def has_parameter(comp: str, name: str) -> bool:
             var = master.slave(comp).variables.get(name)
             return var is not None and var.causality == "parameter"
@@ -173,7 +175,7 @@ def run_scenario(scenario, *, progress: bool = True, out_dir: Path | None = None
             if c.startswith("traction")
             for v in ("P_elec", "P_loss_motor", "P_loss_inverter", "P_loss_gear", "P_loss_supply")
         ]
-        power += [(c, v) for c in steering for v in ("P_elec", "P_loss")]
+        power += [(c, v) for c in steering for v in ("P_elec", "P_loss", "P_mag")]
         power += [("vehicle", f"P_contact[{i}]") for i in range(1, 5)]
         integrals = IntegralObserver(power)
         peaks = PeakObserver(
@@ -183,6 +185,9 @@ def run_scenario(scenario, *, progress: bool = True, out_dir: Path | None = None
         master.observers = [LogObserver(logger), integrals, peaks, guard]
         master.initialize()
         v_init = master.values("vehicle", ["E_kin", "E_pot", "E_closure"])
+        drives = [c for c in structure.components if c.startswith("traction")]
+        stored = [(c, "W_stored") for c in drives if (c, "W_stored") in master.out_index]
+        stored0 = sum(master.mem[master.out_index[k]] for k in stored)
         bar = _progress(stop) if progress else None
         result = master.run(stop, progress=bar.update if bar else None, stop_condition=guard.check)
         if bar:
@@ -223,6 +228,14 @@ def run_scenario(scenario, *, progress: bool = True, out_dir: Path | None = None
             )
         )
         e_contact = master.values("vehicle", [f"E_contact[{i}]" for i in range(1, 5)]).tolist()
+        stored1 = sum(master.mem[master.out_index[k]] for k in stored)
+        resistance = dict(
+            zip(
+                ("aerodynamic", "mechanical", "grade"),
+                master.values("vehicle", ["E_aero", "E_mech", "E_grade"]).tolist(),
+                strict=True,
+            )
+        )
         summary = make_summary(
             scenario,
             structure,
@@ -237,6 +250,29 @@ def run_scenario(scenario, *, progress: bool = True, out_dir: Path | None = None
             e_contact,
             v_init.tolist(),
             time.perf_counter() - wall0,
+        )
+        sums = _sums(integrals.values)
+        summary["ledger"] = build_ledger(
+            LedgerInputs(
+                traction_input=sums[("traction", "P_elec")],
+                drive_losses={
+                    k: sums[("traction", f"P_loss_{k}")]
+                    for k in ("motor", "inverter", "gear", "supply")
+                },
+                drive_stored_change=float(stored1 - stored0),
+                steering_input=sums[("steering", "P_elec")],
+                steering_losses=sums[("steering", "P_loss")],
+                steering_stored_change=sums[("steering", "P_mag")],
+                contact=e_contact,
+                damping=vehicle_final["E_damp"],
+                resistance=resistance,
+                kinetic_change=vehicle_final["E_kin"] - v_init[0],
+                potential_change=vehicle_final["E_pot"] - v_init[1],
+                frame_work=vehicle_final["E_frame"],
+                bond_residuals={n: b.residual for n, b in result.bonds.items()},
+                mean_traction_power=summary["mean_traction_power_W"],
+                peak=summary["peak"],
+            )
         )
     finally:
         master.close()
@@ -339,21 +375,9 @@ def make_summary(
 
 
 def format_summary(summary: dict) -> str:
-    e = summary["energy"]
-    rows = [
-        ("traction electrical input", e["traction_input_kWh"]),
-        ("  motor losses", e["drive_losses_kWh"]["motor"]),
-        ("  inverter losses", e["drive_losses_kWh"]["inverter"]),
-        ("  gear losses", e["drive_losses_kWh"]["gear"]),
-        ("  supply losses", e["drive_losses_kWh"]["supply"]),
-        ("work at the axles", e["axle_work_kWh"]),
-        ("contact dissipation", e["contact_dissipation_total_kWh"]),
-        ("suspension damping", e["suspension_damping_kWh"]),
-        ("resistance work (A+Bv+Cv^2, grade)", e["resistance_work_kWh"]),
-        ("kinetic energy change", e["kinetic_energy_change_kWh"]),
-        ("steering electrical input", e["steering_input_kWh"]),
-        ("vehicle energy closure error", e["vehicle_closure_error_kWh"]),
-    ]
+    """Header line plus the ledger table."""
+    from .energy import format_ledger
+
     lines = [
         f"scenario {summary['scenario']} ({summary['steering_mode']}), status "
         f"{summary['status']}, {summary['t_end_s']:.2f} s simulated in "
@@ -361,8 +385,17 @@ def format_summary(summary: dict) -> str:
     ]
     if summary.get("error"):
         lines.append(f"error: {summary['error']}")
-    width = max(len(r[0]) for r in rows)
-    lines += [f"  {name:<{width}}  {value * 1000:12.4f} Wh" for name, value in rows]
+    lines.append(format_ledger(summary["ledger"]))
     residual = max((abs(b["residual_J"]) for b in summary["bonds"].values()), default=0.0)
-    lines.append(f"  {'largest bond energy residual':<{width}}  {residual:12.4f} J")
+    lines.append(f"  largest bond energy residual: {residual:.4f} J")
     return "\n".join(lines)
+
+
+def _sums(integrals: dict) -> dict:
+    """Integrals summed over instances of a kind: ('traction', 'P_elec') -> J."""
+    from collections import defaultdict
+
+    out: dict = defaultdict(float)
+    for (comp, var), value in integrals.items():
+        out[(comp.rstrip("0123456789"), var)] += value
+    return out

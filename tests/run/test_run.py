@@ -83,6 +83,13 @@ def test_summary_has_energies_and_bond_residuals(runs):
         residual = summary["bonds"]["axle1"]["residual_J"]  # logged every 10th step
         assert master["bond_residual.axle1"].iloc[-1] == pytest.approx(
             residual, abs=0.1 * abs(residual) + 1e-3)
+        ledger = summary["ledger"]
+        assert abs(ledger["closure_error_relative"]) < 1e-3  # <= 0.1 % of the traction input
+        resist = ledger["resistance_work"]
+        assert resist["total"] == pytest.approx(
+            resist["aerodynamic"] + resist["mechanical"] + resist["grade"], rel=1e-12)
+        losses = ledger["drive_losses"]
+        assert ledger["drive_losses_total"] == pytest.approx(sum(losses.values()), rel=1e-12)
     active, passive = runs["active"][1]["energy"], runs["passive"][1]["energy"]
     assert active["steering_input_kWh"] > 0 and passive["steering_input_kWh"] == 0
     # active steering removes most of the contact dissipation
