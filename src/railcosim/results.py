@@ -8,8 +8,11 @@ Columns (energies in kWh, powers in W, lengths in m, forces in N):
   ``operation.cant_deficiency_mm``, ``parameters.vehicle.lambda``, ``steering.mode``), plus
   the convenience columns ``radius_m``, ``cant_deficiency_mm``, ``lambda``, ``mode`` when the
   scenario defines them
-- every number of the summary's energy ledger, flattened with ``_`` (``energy_traction_input_kWh``,
-  ``energy_drive_losses_kWh_motor``, ``energy_contact_dissipation_kWh_1`` .. ``_4`` ...)
+- every number of the summary's energy overview, flattened with ``_``
+  (``energy_traction_input_kWh``, ``energy_drive_losses_kWh_motor``,
+  ``energy_contact_dissipation_kWh_1`` .. ``_4`` ...), and of the ledger in kWh
+  (``ledger_traction_input``, ``ledger_resistance_work_aerodynamic``,
+  ``ledger_contact_dissipation_per_wheelset_1``, ``ledger_closure_error_relative`` ...)
 - ``mean_traction_power_W_traction1`` .. ``_traction4``, ``peak_y_w[1]`` ..,
   ``peak_F_flange[1]`` .., ``bond_residual_J_axle1`` ..
 """
@@ -65,6 +68,9 @@ def results_row(
     ):
         row[key] = summary.get(key)
     _flatten("energy", summary.get("energy", {}), row)
+    ledger = {k: v for k, v in summary.get("ledger", {}).items()
+              if k not in ("unit", "peak", "mean_traction_power_W")}
+    _flatten("ledger", ledger, row)
     _flatten("mean_traction_power_W", summary.get("mean_traction_power_W", {}), row)
     for name, value in summary.get("peak", {}).items():
         row[f"peak_{name}"] = value
