@@ -1,0 +1,46 @@
+"""Golden traces (SPEC §10): small reference runs with tolerance tubes.
+
+- :func:`make_golden` writes a golden folder (``golden.json`` + ``reference.csv``)
+  from a run log; :func:`compare` checks a run log against one and returns a
+  :class:`CompareResult` (the first violation: signal, time, value, tube bounds;
+  the max normalised deviation of every signal).
+- :mod:`railcosim.golden.tube`: the time-shift-tolerant tube.
+- :mod:`railcosim.golden.runs`: the project's golden runs (scenario, signals, tubes).
+- ``python -m railcosim.golden.regenerate --reason "..."`` rewrites ``tests/golden/*``.
+- :func:`railcosim.golden.cli.compare_main`: ``railcosim compare RUN.mcap GOLDEN``.
+"""
+
+from .core import (
+    FORMAT,
+    CompareResult,
+    Golden,
+    GoldenError,
+    GoldenSignal,
+    SignalResult,
+    Violation,
+    compare,
+    compare_arrays,
+    load_golden,
+    make_golden,
+    parse_signal,
+)
+from .tube import Tube, TubeBounds, deviation, tube_bounds
+
+__all__ = [
+    "FORMAT",
+    "CompareResult",
+    "Golden",
+    "GoldenError",
+    "GoldenSignal",
+    "SignalResult",
+    "Tube",
+    "TubeBounds",
+    "Violation",
+    "compare",
+    "compare_arrays",
+    "deviation",
+    "load_golden",
+    "make_golden",
+    "parse_signal",
+    "tube_bounds",
+]
