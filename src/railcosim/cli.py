@@ -121,13 +121,25 @@ def make_parser() -> argparse.ArgumentParser:
     w.add_argument("--out", metavar="DIR", help="output folder (default: out/<sweep name>)")
     w.add_argument("--no-progress", action="store_true", help="no progress bar")
     w.set_defaults(func=_cmd_sweep)
+    # listed for --help; main() hands their arguments to their own parsers
+    sub.add_parser("compare", help="compare run.mcap with a golden trace: RUN GOLDEN [--quiet]")
     i = sub.add_parser("inspect", help="print an FMU's variables and capabilities")
     i.add_argument("fmu", nargs="+", help="path of an .fmu file")
     i.set_defaults(func=_cmd_inspect)
     return parser
 
 
+# subcommands that parse their own arguments
+DELEGATED = {"compare": ("railcosim.golden.cli", "compare_main")}
+
+
 def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv and argv[0] in DELEGATED:
+        import importlib
+
+        module, function = DELEGATED[argv[0]]
+        return getattr(importlib.import_module(module), function)(argv[1:])
     args = make_parser().parse_args(argv)
     from .cosim import ConnectionCheckError, FMUError, SystemStructureError
 
