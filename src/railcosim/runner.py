@@ -75,13 +75,18 @@ def resolve_parameters(scenario, structure) -> dict[str, dict[str, float]]:
     return {c: p for c, p in out.items() if p}
 
 
-def run_scenario(scenario, *, progress: bool = True, out_dir: Path | None = None) -> RunOutput:
-    """Run ``scenario`` (a loaded railcosim.scenario.Scenario); returns the summary."""
+def run_scenario(scenario, *, progress: bool = True, out_dir: Path | None = None,
+                 build: bool = True) -> RunOutput:
+    """Run ``scenario`` (a loaded railcosim.scenario.Scenario); returns the summary.
+
+    ``build=False`` skips the check that the project FMUs are up to date (a sweep checks
+    once before starting its workers)."""
     wall0 = time.perf_counter()
     structure = read_ssd(scenario.system)
     instances = {c: c.rstrip("0123456789") for c in structure.components}
     overrides = {k: Path(v) for k, v in scenario.resolve_fmus(instances).items()}
-    ensure_fmus(structure, overrides)
+    if build:
+        ensure_fmus(structure, overrides)
     params = resolve_parameters(scenario, structure)
     speed = float(scenario.speed_mps)
     active = scenario.steering.mode == "active"

@@ -63,7 +63,7 @@ def run_case(name: str, scenario, case_dir: str) -> tuple[str, dict | None, str 
     )
     (folder / "scenario.yaml").write_text(scenario.to_yaml())
     try:
-        result = run_scenario(scenario, progress=False, out_dir=folder)
+        result = run_scenario(scenario, progress=False, out_dir=folder, build=False)
         return name, result.summary, result.summary.get("error")
     except Exception as exc:  # noqa: BLE001 - a failed case must not stop the sweep
         message = f"{type(exc).__name__}: {exc}"
