@@ -19,4 +19,4 @@ operation: {cant_deficiency_mm: 85}
 steering: {mode: active, strategy: pure_rolling}
 master: {step_s: 0.001, stop_time_s: null, coupling: gauss_seidel, extrapolation: 0,
          iterations: 1, variable_step: null}
-outputs: {dir: null, decimation: 10}
+outputs: {dir: null, decimation: 20}   # 50 Hz logging: enough for the correlation analysis, halves the log cost
