@@ -120,9 +120,11 @@ def make_parser() -> argparse.ArgumentParser:
     )
     w.add_argument("--out", metavar="DIR", help="output folder (default: out/<sweep name>)")
     w.add_argument("--no-progress", action="store_true", help="no progress bar")
+    w.add_argument("--no-report", action="store_true", help="do not write the HTML report")
     w.set_defaults(func=_cmd_sweep)
     # listed for --help; main() hands their arguments to their own parsers
     sub.add_parser("compare", help="compare run.mcap with a golden trace: RUN GOLDEN [--quiet]")
+    sub.add_parser("report", help="HTML report with PNG figures of a sweep: RESULTS [--out DIR]")
     i = sub.add_parser("inspect", help="print an FMU's variables and capabilities")
     i.add_argument("fmu", nargs="+", help="path of an .fmu file")
     i.set_defaults(func=_cmd_inspect)
@@ -130,7 +132,10 @@ def make_parser() -> argparse.ArgumentParser:
 
 
 # subcommands that parse their own arguments
-DELEGATED = {"compare": ("railcosim.golden.cli", "compare_main")}
+DELEGATED = {
+    "compare": ("railcosim.golden.cli", "compare_main"),
+    "report": ("railcosim.report.cli", "report_main"),
+}
 
 
 def main(argv: list[str] | None = None) -> int:
