@@ -67,6 +67,14 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
             f"{len(result.failed)} failed: {', '.join(result.failed)} (see "
             f"{result.folder / 'cases'}/<case>/summary.json or error.txt)"
         )
+    if not args.no_report:
+        from .report import build_report
+
+        try:
+            index = build_report(result.parquet, result.folder / "report", workers=args.workers)
+            print(f"report: {index}")
+        except Exception as exc:  # noqa: BLE001 - the results are kept; say why the report failed
+            print(f"railcosim sweep: report not written: {exc}", file=sys.stderr)
     return 0 if not result.failed else 1
 
 
