@@ -75,8 +75,9 @@ def resolve_parameters(scenario, structure) -> dict[str, dict[str, float]]:
     return {c: p for c, p in out.items() if p}
 
 
-def run_scenario(scenario, *, progress: bool = True, out_dir: Path | None = None,
-                 build: bool = True) -> RunOutput:
+def run_scenario(
+    scenario, *, progress: bool = True, out_dir: Path | None = None, build: bool = True
+) -> RunOutput:
     """Run ``scenario`` (a loaded railcosim.scenario.Scenario); returns the summary.
 
     ``build=False`` skips the check that the project FMUs are up to date (a sweep checks
@@ -200,37 +201,20 @@ def run_scenario(scenario, *, progress: bool = True, out_dir: Path | None = None
         status, error = result.status, result.error
         if guard.error:
             status, error = "error", guard.error
+        final_names = [
+            "E_kin",
+            "E_pot",
+            "E_closure",
+            "E_drive",
+            "E_steer",
+            "E_damp",
+            "E_resist",
+            "E_frame",
+            "v",
+            "s",
+        ]
         vehicle_final = dict(
-            zip(
-                [
-                    "E_kin",
-                    "E_pot",
-                    "E_closure",
-                    "E_drive",
-                    "E_steer",
-                    "E_damp",
-                    "E_resist",
-                    "E_frame",
-                    "v",
-                    "s",
-                ],
-                master.values(
-                    "vehicle",
-                    [
-                        "E_kin",
-                        "E_pot",
-                        "E_closure",
-                        "E_drive",
-                        "E_steer",
-                        "E_damp",
-                        "E_resist",
-                        "E_frame",
-                        "v",
-                        "s",
-                    ],
-                ).tolist(),
-                strict=True,
-            )
+            zip(final_names, master.values("vehicle", final_names).tolist(), strict=True)
         )
         e_contact = master.values("vehicle", [f"E_contact[{i}]" for i in range(1, 5)]).tolist()
         stored1 = sum(master.mem[master.out_index[k]] for k in stored)

@@ -383,26 +383,32 @@ def _class_and_bases(cls: ast.Class, tree: ast.Tree) -> list[ast.Class]:
 _COMPOSITE = ("model", "block", "connector", "record", "class", "expandable connector")
 
 
-def declared_descriptions(tree: ast.Tree, model_name: str) -> dict[str, str]:
-    """Description strings of every declaration in the instance tree, by flat name."""
-    out: dict[str, str] = {}
+def _declarations(tree: ast.Tree, model_name: str) -> Iterator[tuple[str, str, ast.Symbol]]:
+    """(flat name, instance prefix, declaration) of every declaration in the instance tree."""
     root = _find_class(tree, model_name)
 
-    def visit(cls: ast.Class, prefix: str, depth: int) -> None:
+    def visit(cls: ast.Class, prefix: str, depth: int) -> Iterator[tuple[str, str, ast.Symbol]]:
         if depth > 32:
             return
         for c in _class_and_bases(cls, tree):
             for sym in c.symbols.values():
                 name = prefix + sym.name
-                if sym.comment:
-                    out.setdefault(name, sym.comment)
+                yield name, prefix, sym
                 typed = isinstance(sym.type, ast.ComponentRef)
                 sub = _lookup_class(sym.type, c, tree) if typed else None
                 if sub is not None and sub.type in _COMPOSITE:
-                    visit(sub, name + ".", depth + 1)
+                    yield from visit(sub, name + ".", depth + 1)
 
     if root is not None:
-        visit(root, "", 0)
+        yield from visit(root, "", 0)
+
+
+def declared_descriptions(tree: ast.Tree, model_name: str) -> dict[str, str]:
+    """Description strings of every declaration in the instance tree, by flat name."""
+    out: dict[str, str] = {}
+    for name, _, sym in _declarations(tree, model_name):
+        if sym.comment:
+            out.setdefault(name, sym.comment)
     return out
 
 
@@ -428,23 +434,9 @@ def _prefixed(node, prefix: str):
 def declared_dimensions(tree: ast.Tree, model_name: str) -> dict[str, list]:
     """Array dimensions of every declaration in the instance tree, by flat name."""
     out: dict[str, list] = {}
-    root = _find_class(tree, model_name)
-
-    def visit(cls: ast.Class, prefix: str, depth: int) -> None:
-        if depth > 32:
-            return
-        for c in _class_and_bases(cls, tree):
-            for sym in c.symbols.values():
-                name = prefix + sym.name
-                if _has_dims(sym.dimensions):
-                    out.setdefault(name, _prefixed(sym.dimensions, prefix))
-                typed = isinstance(sym.type, ast.ComponentRef)
-                sub = _lookup_class(sym.type, c, tree) if typed else None
-                if sub is not None and sub.type in _COMPOSITE:
-                    visit(sub, name + ".", depth + 1)
-
-    if root is not None:
-        visit(root, "", 0)
+    for name, prefix, sym in _declarations(tree, model_name):
+        if _has_dims(sym.dimensions):
+            out.setdefault(name, _prefixed(sym.dimensions, prefix))
     return out
 
 
