@@ -242,9 +242,8 @@ holding torque in a curve costs only copper and inverter loss.</li>
 <li>The torque limit applies at the motor side; the reducer friction adds up to
 <code>d_gear</code>|<code>dpsi_rel</code>| (3.2 kN.m at the rated yaw rate) at the wheelset.</li>
 <li>Gains are tuned for forward speeds 20&ndash;60 m/s with one design speed <code>V_nom</code>.</li>
-<li><code>assert</code> is not supported by the embedded compiler; an invalid
-<code>strategy</code> makes <code>reference.strategy_must_be_0_or_1</code> NaN, and the
-FMU reports that variable and fails initialisation.</li>
+<li>An invalid <code>strategy</code> fails initialisation through an
+<code>assert</code> in the reference generator, with its message in the FMU log.</li>
 </ul>
 </html>"));
 end SteeringDrive;

@@ -209,3 +209,44 @@ def test_directional_derivatives_match_the_analytic_jacobian(unzipped):
     assert dxdu[0] == pytest.approx(4.0, rel=1e-12)
     s.fmu.terminate()
     s.fmu.freeInstance()
+
+
+def test_assert_on_a_parameter_fails_initialization_with_its_message(unzipped):
+    d, md = unzipped("Asserted")
+    messages = []
+
+    def logger(env, instance, status, category, message):
+        messages.append(message.decode())
+
+    s = Slave(d, md, "assert-init", logger=logger)
+    s.fmu.setupExperiment(tolerance=1e-8, startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.fmu.setInteger([s.vr["mode"]], [3])
+    with pytest.raises(FMICallException):
+        s.fmu.exitInitializationMode()
+    assert any("assertion failed at t=0: mode must be 0 or 1" in m for m in messages), messages
+    s.fmu.freeInstance()
+
+
+def test_assert_on_a_state_stops_the_step_where_it_is_violated(unzipped):
+    """x = exp(t) passes x_max = 3 at t = ln 3 = 1.0986 s: the step ending at 1.1 s fails."""
+    d, md = unzipped("Asserted")
+    messages = []
+
+    def logger(env, instance, status, category, message):
+        messages.append(message.decode())
+
+    s = Slave(d, md, "assert-run", logger=logger)
+    s.init()
+    failed_at = None
+    for k in range(20):
+        try:
+            s.fmu.doStep(k * 0.1, 0.1)
+        except FMICallException:
+            failed_at = (k + 1) * 0.1
+            break
+    assert failed_at == pytest.approx(1.1)
+    assert any("x exceeded x_max" in m and "(x < x_max)" in m for m in messages), messages
+    # the level-warning assert (x >= 1.5 from t = 0.405 s) was reported once, as a warning
+    assert sum("x is above half of x_max" in m for m in messages) == 1
+    s.fmu.freeInstance()

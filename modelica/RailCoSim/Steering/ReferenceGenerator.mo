@@ -8,14 +8,10 @@ block ReferenceGenerator "Lateral position reference of the wheelset: pure rolli
   input RailCoSim.SI.Curvature kappa_track "track curvature at the wheelset, positive for a left-hand curve";
   output RailCoSim.SI.Length y_pure "pure-rolling displacement -a*r0*kappa/lambda (unlimited), positive to the left";
   output RailCoSim.SI.Length y_star "lateral position reference, positive to the left";
-  Real strategy_must_be_0_or_1(unit = "1") "0 for a valid strategy; NaN otherwise, which stops the simulation with an error naming this variable";
 equation
-  // assert() is not supported by the embedded compiler (pymoca 0.12 fails in its tree
-  // walker); an invalid strategy makes this variable NaN instead, which the FMU runtime
-  // reports as "variable '...strategy_must_be_0_or_1' is NaN" and fails the step.
-  strategy_must_be_0_or_1 = if strategyCode == 0 or strategyCode == 1 then 0 else 0.0/0.0;
+  assert(strategyCode == 0 or strategyCode == 1, "steering strategy must be 0 (centre line) or 1 (pure rolling)");
   y_pure = -halfGauge*rollingRadius*kappa_track/conicity;
-  y_star = if strategyCode == 1 then max(-yLimit, min(yLimit, y_pure)) else 0*strategy_must_be_0_or_1;
+  y_star = if strategyCode == 1 then max(-yLimit, min(yLimit, y_pure)) else 0;
   annotation(Documentation(info = "<html>
 <p><b>Pure rolling (thesis eq. 4-1), re-derived with signs.</b> Conventions: lateral
 displacement <i>y</i> of the wheelset centre relative to the track centre line is

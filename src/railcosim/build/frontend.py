@@ -67,6 +67,16 @@ class Relation:
 
 
 @dataclass
+class Assertion:
+    """A Modelica ``assert(condition, message, level)`` turned into a checked variable."""
+
+    variable: str  # algebraic variable holding the condition (>= 0.5 = true)
+    condition: str
+    message: str
+    level: int  # 0 = error, 1 = warning
+
+
+@dataclass
 class FlatModel:
     """A flat, scalarised DAE ``0 = residual(dx, w, x, u, p, pc, t, sw)``."""
 
@@ -87,6 +97,7 @@ class FlatModel:
     initial_text: list[str]
     source_files: list[str] = field(default_factory=list)
     experiment: dict[str, float] = field(default_factory=dict)
+    asserts: list[Assertion] = field(default_factory=list)
 
 
 # --------------------------------------------------------------------------- source loading
@@ -212,16 +223,60 @@ def _expr_text(node: Any) -> str:
         subs = [s for row in node.indices for s in row if s is not None]
         if subs:
             text += "[" + ",".join(_expr_text(s) for s in subs) + "]"
+        if node.child:
+            text += "." + _expr_text(node.child[0])
         return text
     if isinstance(node, ast.Expression):
         op = node.operator.name if isinstance(node.operator, ast.ComponentRef) else node.operator
         ops = [_expr_text(o) for o in node.operands]
-        if op in ("+", "-", "*", "/", "^", "<", "<=", ">", ">=", "and", "or") and len(ops) == 2:
+        if (
+            op in ("+", "-", "*", "/", "^", "<", "<=", ">", ">=", "==", "<>", "and", "or")
+            and len(ops) == 2
+        ):
             return f"({ops[0]} {op} {ops[1]})"
         if op == "-" and len(ops) == 1:
             return f"(-{ops[0]})"
         return f"{op}({', '.join(ops)})"
     return type(node).__name__
+
+
+def _extract_asserts(flat: ast.Class, where: str) -> list[Assertion]:
+    """Replace ``assert(cond, msg[, level])`` equations by ``_assert<k> = cond``.
+
+    pymoca's CasADi generator cannot translate assert(); the runtime checks the variable
+    instead (after initialization and after every communication step).
+    """
+    asserts: list[Assertion] = []
+    kept: list = []
+    for eq in flat.equations:
+        if not (isinstance(eq, ast.Function) and eq.name == "assert"):
+            kept.append(eq)
+            continue
+        args = list(eq.arguments)
+        if len(args) < 2:
+            raise UnsupportedModelicaError(f"{where}: assert() needs a condition and a message")
+        cond, msg = args[0], args[1]
+        message = (
+            msg.value
+            if isinstance(msg, ast.Primary) and isinstance(msg.value, str)
+            else (f"assert message {_expr_text(msg)}")
+        )
+        level = 0
+        if len(args) > 2 and "warning" in _expr_text(args[2]).lower():
+            level = 1
+        name = f"_assert{len(asserts) + 1}"
+        sym = ast.Symbol(
+            name=name,
+            type=ast.ComponentRef(name="Real"),
+            comment=f"assert: {message}",
+            visibility=ast.Visibility.PROTECTED,
+        )
+        sym.order = len(flat.symbols)
+        flat.symbols[name] = sym
+        kept.append(ast.Equation(left=ast.ComponentRef(name=name), right=cond))
+        asserts.append(Assertion(name, _expr_text(cond), message, level))
+    flat.equations = kept
+    return asserts
 
 
 class _RelationExtractor:
@@ -306,6 +361,7 @@ def flatten_model(
     flat.equations = _unroll(flat.equations, flat, where)
     flat.initial_equations = _unroll(flat.initial_equations, flat, where)
     wa.expand_component_arrays(flat)
+    asserts = _extract_asserts(flat, where)
     wa.restore_descriptions(flat, descriptions)
     extractor = _RelationExtractor(flat)
     extractor.visit(flat.equations)
@@ -328,6 +384,7 @@ def flatten_model(
                 "embedded compiler (continuous models only)"
             )
     flat.comment = description
+    flat._railcosim_asserts = asserts
     return flat_tree, flat, extractor.relations, experiment
 
 
@@ -384,6 +441,7 @@ def build_flat_model(paths: list[Path], model_name: str) -> FlatModel:
     model = gen.model
     fm = _scalarise(model, flat, relations, model_name, files)
     fm.experiment = experiment
+    fm.asserts = flat._railcosim_asserts
     return fm
 
 

@@ -238,6 +238,18 @@ package CompilerTests "Small standard-Modelica models that exercise the embedded
     F_total = sum(osc[i].F for i in 1:n);
   end ComponentArray;
 
+  model Asserted "assert(): a parameter check at initialization and a state check while simulating"
+    parameter Integer mode = 1 "must be 0 or 1";
+    parameter Real growth = 1 "growth rate";
+    parameter Real x_max = 3 "bound on x";
+    Real x(start = 1, fixed = true) "grows as exp(growth*t)";
+  equation
+    assert(mode == 0 or mode == 1, "mode must be 0 or 1");
+    assert(x < x_max, "x exceeded x_max");
+    assert(x < 0.5*x_max, "x is above half of x_max", AssertionLevel.warning);
+    der(x) = growth*x;
+  end Asserted;
+
   model NaNTrap "Output becomes NaN when the state turns negative (t > 0.5)"
     Real x(start = 0.5, fixed = true);
     output Real root_x "square root of x: NaN for t > 0.5";

@@ -174,6 +174,7 @@ typedef struct {
     long   n_events;        /* statistics: located events */
     int    n_same_events;   /* events at (numerically) the same time */
     int    have_last_event;
+    int    assert_warned;   /* a level-warning assert has been reported */
     int    tol_defined;
     int    stop_defined;
     int    mode;
@@ -1206,6 +1207,30 @@ RCS_API fmi2Status fmi2EnterInitializationMode(fmi2Component c)
     return fmi2OK;
 }
 
+/* Modelica assert(): each condition is an algebraic variable (>= 0.5 = true, NaN = false)
+ * checked after initialization and at the end of every communication step. A failed
+ * level-error assert is an fmi2Error naming the message, the condition and the time;
+ * a level-warning assert is logged once per instance. */
+static fmi2Status rcs_check_asserts(rcs_inst_t* I)
+{
+    int k;
+    for (k = 0; k < RCS_NA; k++) {
+        double value = I->d.v[rcs_assert_slot[k]];
+        if (value >= 0.5) continue;
+        if (rcs_assert_level[k] == 0) {
+            RCS_ERR(I, "assertion failed at t=%.17g: %s (condition '%s')", I->d.time,
+                    rcs_assert_text[k], rcs_assert_cond[k]);
+            return fmi2Error;
+        }
+        if (!I->d.assert_warned) {
+            rcs_log(I, fmi2Warning, RCS_LOG_ALL, "assertion (warning) at t=%.17g: %s (condition '%s')",
+                    I->d.time, rcs_assert_text[k], rcs_assert_cond[k]);
+            I->d.assert_warned = 1;
+        }
+    }
+    return fmi2OK;
+}
+
 RCS_API fmi2Status fmi2ExitInitializationMode(fmi2Component c)
 {
     rcs_inst_t* I = rcs_get(c);
@@ -1215,6 +1240,7 @@ RCS_API fmi2Status fmi2ExitInitializationMode(fmi2Component c)
         I->d.need_eval = 1;
         return fmi2Error; /* stays in initialization mode */
     }
+    if (rcs_check_asserts(I) != fmi2OK) return fmi2Error; /* stays in initialization mode */
     I->d.mode = RCS_MODE_STEP;
     rcs_log(I, fmi2OK, RCS_LOG_ALL, "fmi2ExitInitializationMode: initialized at t=%.17g", I->d.time);
     return fmi2OK;
@@ -1792,6 +1818,7 @@ RCS_API fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoin
     tend = tc + hc;
     if (!(tend > d->time)) return fmi2OK;
     st = (rcs_par_method(I) == 2) ? rcs_rk4(I, tend) : rcs_dopri(I, tend);
+    if (st == fmi2OK) st = rcs_check_asserts(I);
     if (st != fmi2OK) {
         d->mode = RCS_MODE_ERROR;
         return fmi2Error;
