@@ -23,6 +23,24 @@ import math
 from pathlib import Path
 from typing import Any
 
+#: Per-run columns copied from the summary.
+SUMMARY_COLUMNS = (
+    "status",
+    "error",
+    "scenario_file",
+    "steering_mode",
+    "speed_mps",
+    "t_end_s",
+    "wall_time_s",
+    "steps",
+)
+#: Columns describing the operating point (filled from the scenario).
+POINT_COLUMNS = ("radius_m", "cant_deficiency_mm", "lambda", "mode")
+#: Every column that is neither a varied field nor a flattened result number.
+FIXED_COLUMNS = frozenset(("case", "run_dir", *SUMMARY_COLUMNS, *POINT_COLUMNS))
+#: Prefixes of the flattened result numbers.
+RESULT_PREFIXES = ("energy_", "ledger_", "mean_traction_power_W_", "peak_", "bond_residual_J_")
+
 
 def _flatten(prefix: str, value: Any, out: dict[str, Any]) -> None:
     if isinstance(value, dict):
@@ -56,20 +74,14 @@ def results_row(
         row["status"] = "error"
         row["error"] = error or "no summary"
         return row
-    for key in (
-        "status",
-        "error",
-        "scenario_file",
-        "steering_mode",
-        "speed_mps",
-        "t_end_s",
-        "wall_time_s",
-        "steps",
-    ):
+    for key in SUMMARY_COLUMNS:
         row[key] = summary.get(key)
     _flatten("energy", summary.get("energy", {}), row)
-    ledger = {k: v for k, v in summary.get("ledger", {}).items()
-              if k not in ("unit", "peak", "mean_traction_power_W")}
+    ledger = {
+        k: v
+        for k, v in summary.get("ledger", {}).items()
+        if k not in ("unit", "peak", "mean_traction_power_W")
+    }
     _flatten("ledger", ledger, row)
     _flatten("mean_traction_power_W", summary.get("mean_traction_power_W", {}), row)
     for name, value in summary.get("peak", {}).items():

@@ -62,6 +62,16 @@ class Slave:
         return self.fmu.getReal([self.vr[n] for n in names])
 
 
+def logging_slave(unzipdir: str, md, name: str) -> tuple[Slave, list[str]]:
+    """A Slave whose FMU log messages are collected in the returned list."""
+    messages: list[str] = []
+
+    def logger(env, instance, status, category, message):
+        messages.append(message.decode())
+
+    return Slave(unzipdir, md, name, logger=logger), messages
+
+
 @pytest.fixture(scope="module")
 def unzipped(build_test_fmu, tmp_path_factory):
     dirs = {}
@@ -182,12 +192,7 @@ def test_reset_returns_to_start_values(unzipped):
 
 def test_nan_is_reported_as_fmi_error_naming_the_variable(unzipped):
     d, md = unzipped("NaNTrap")
-    messages = []
-
-    def logger(env, instance, status, category, message):
-        messages.append(message.decode())
-
-    s = Slave(d, md, "nan", logger=logger)
+    s, messages = logging_slave(d, md, "nan")
     s.init()
     s.fmu.doStep(0.0, 0.25)
     with pytest.raises(FMICallException):
@@ -213,12 +218,7 @@ def test_directional_derivatives_match_the_analytic_jacobian(unzipped):
 
 def test_assert_on_a_parameter_fails_initialization_with_its_message(unzipped):
     d, md = unzipped("Asserted")
-    messages = []
-
-    def logger(env, instance, status, category, message):
-        messages.append(message.decode())
-
-    s = Slave(d, md, "assert-init", logger=logger)
+    s, messages = logging_slave(d, md, "assert-init")
     s.fmu.setupExperiment(tolerance=1e-8, startTime=0.0)
     s.fmu.enterInitializationMode()
     s.fmu.setInteger([s.vr["mode"]], [3])
@@ -231,12 +231,7 @@ def test_assert_on_a_parameter_fails_initialization_with_its_message(unzipped):
 def test_assert_on_a_state_stops_the_step_where_it_is_violated(unzipped):
     """x = exp(t) passes x_max = 3 at t = ln 3 = 1.0986 s: the step ending at 1.1 s fails."""
     d, md = unzipped("Asserted")
-    messages = []
-
-    def logger(env, instance, status, category, message):
-        messages.append(message.decode())
-
-    s = Slave(d, md, "assert-run", logger=logger)
+    s, messages = logging_slave(d, md, "assert-run")
     s.init()
     failed_at = None
     for k in range(20):

@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..results import FIXED_COLUMNS, RESULT_PREFIXES
 from .errors import AnalysisError
 
 MODES = ("passive", "active")
@@ -39,23 +40,8 @@ REQUIRED = ("case", "status", "energy_traction_input_kWh")
 POINT_COLUMNS = ("radius_m", "cant_deficiency_mm", "lambda")
 
 #: Columns written by railcosim.results that are not varied fields.
-_RESULT_COLUMNS = {
-    "case",
-    "run_dir",
-    "status",
-    "error",
-    "scenario_file",
-    "steering_mode",
-    "speed_mps",
-    "t_end_s",
-    "wall_time_s",
-    "steps",
-    "radius_m",
-    "cant_deficiency_mm",
-    "lambda",
-    "mode",
-}
-_RESULT_PREFIXES = ("energy_", "ledger_", "mean_traction_power_W_", "peak_", "bond_residual_J_")
+_RESULT_COLUMNS = FIXED_COLUMNS
+_RESULT_PREFIXES = RESULT_PREFIXES
 #: Varied fields that select the steering mode (they differ between twins by design).
 _MODE_FIELDS = {"steering.mode", "system", "steering.strategy"}
 
