@@ -17,7 +17,6 @@ bands, saturations) do not degrade the accuracy of the integrator.
 from __future__ import annotations
 
 import contextlib
-import copy
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -366,11 +365,7 @@ def flatten_model(
     extractor = _RelationExtractor(flat)
     extractor.visit(flat.equations)
     flat.equations.extend(extractor.indicator_equations)
-    if any(
-        isinstance(n, (ast.IfExpression, ast.IfEquation)) for n in wa.walk(flat.initial_equations)
-    ):
-        # Relations in initial equations are evaluated directly (no events at init).
-        pass
+    # relations in initial equations are evaluated directly (no events at initialization)
     for item in wa.walk(flat.equations):
         if isinstance(item, ast.Expression) and item.operator in (
             "pre",
@@ -631,7 +626,3 @@ def _experiment(flat: ast.Class) -> dict[str, float]:
                         if isinstance(val, ast.Primary) and isinstance(val.value, (int, float)):
                             out[em.component.name] = float(val.value)
     return out
-
-
-def copy_tree(tree: ast.Tree) -> ast.Tree:
-    return copy.deepcopy(tree)

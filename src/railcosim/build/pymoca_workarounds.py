@@ -479,10 +479,6 @@ def restore_causality(flat: ast.Class, causality: dict[str, str]) -> list[str]:
 # --------------------------------------------------------------------------- 4. component arrays
 
 
-def _segment_dims(sym: ast.Symbol) -> list[list]:
-    return sym.dimensions
-
-
 def _literal_int(node) -> int | None:
     if isinstance(node, ast.Primary) and isinstance(node.value, int):
         return node.value
