@@ -100,8 +100,13 @@ def run_scenario(
     ms = scenario.master
     vs = None
     if ms.variable_step is not None:
+        v = ms.variable_step
         vs = VariableStep(
-            ms.variable_step.tolerance_J, ms.variable_step.min_step_s, ms.variable_step.max_step_s
+            tolerance_J=v.tolerance_J,
+            min_step=v.min_step_s,
+            max_step=v.max_step_s,
+            method=v.method,
+            tolerance=v.tolerance,
         )
     settings = MasterSettings(
         step=ms.step_s,

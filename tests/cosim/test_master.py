@@ -147,3 +147,17 @@ def test_jacobi_extrapolation_iterations_and_variable_step_run(ssd_files):
         result, y = run_system(ssd_files["passive"], False, 2.0, settings)
         assert result.status == "ok", result.error
         assert np.all(np.abs(y) < 0.0095)
+
+
+def test_step_doubling_adapts_the_step_and_stays_accurate(ssd_files):
+    """Step doubling: fewer steps than the fixed 1 ms run where nothing happens, and the
+    result stays close to a fine fixed-step reference."""
+    stop = 3.0
+    _, ref = run_system(ssd_files["passive"], False, stop, MasterSettings(step=2.5e-4))
+    vs = VariableStep(method="doubling", tolerance=2e-3, min_step=2.5e-4, max_step=8e-3)
+    result, y = run_system(
+        ssd_files["passive"], False, stop, MasterSettings(step=1e-3, variable_step=vs)
+    )
+    assert result.status == "ok", result.error
+    assert result.steps < 3000  # larger steps on the straight
+    assert np.max(np.abs(y - ref)) < 1e-4

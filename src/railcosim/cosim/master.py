@@ -46,9 +46,15 @@ class ConnectionCheckError(ValueError):
 
 @dataclass
 class VariableStep:
+    """Variable macro step. ``method='energy'``: the bond energy residual of a step (J)
+    against ``tolerance_J``; ``method='doubling'``: one step against two half steps
+    (connected outputs, relative to ``tolerance``)."""
+
     tolerance_J: float = 1.0  # allowed bond energy residual per macro step [J]
     min_step: float = 1e-4
     max_step: float = 1e-2
+    method: Literal["energy", "doubling"] = "energy"
+    tolerance: float = 1e-3  # step doubling: relative difference of connected outputs
 
 
 @dataclass
@@ -335,6 +341,13 @@ class Master:
                 f"exactly once: {sorted(self.instances)}"
             )
         self.order = [self.instances[n] for n in order]
+        # outputs that feed other instances (step doubling compares these)
+        sources = {int(i) for inst in self.instances.values() for i in inst.in_src}
+        self._connected_outputs = np.array(
+            sorted(i for i in sources if i >= self.n_sys), dtype=np.intp
+        )
+        self._output_scale = np.zeros(len(self._connected_outputs))
+        self._mem_start = np.zeros_like(self.mem)
         # bonds: indices of effort and flow as each side saw them
         self.bonds = [BondBook(b.name) for b in st.bonds]
 
@@ -453,6 +466,30 @@ class Master:
         eb *= 0.5 * h
         return ea, eb
 
+    def _doubling_step(self, t: float, h: float, states: list):
+        """One step of h, then (from the saved state) two steps of h/2, which are kept.
+
+        Returns the error estimate (max over connected outputs of |y_half - y_full| /
+        (tolerance * (|y_half| + scale))) and the bond energies of the two half steps.
+        """
+        vs = self.settings.variable_step
+        idx = self._connected_outputs
+        np.copyto(self._mem_start, self.mem)
+        self._macro_step(t, h)
+        full = self.mem[idx].copy()
+        self._restore(states)
+        np.copyto(self.mem, self._mem_start)
+        self._macro_step(t, 0.5 * h)
+        ea, eb = (x.copy() for x in self._bond_step(0.5 * h))
+        np.copyto(self._mem_prev, self.mem)
+        self._macro_step(t + 0.5 * h, 0.5 * h)
+        ea2, eb2 = self._bond_step(0.5 * h)
+        half = self.mem[idx]
+        scale = self._output_scale
+        np.maximum(scale, np.abs(half), out=scale)
+        err = np.abs(half - full) / (vs.tolerance * (np.abs(half) + 1e-3 * scale + 1e-12))
+        return float(np.max(err, initial=0.0)), ea + ea2, eb + eb2
+
     def _save_states(self) -> list:
         return [inst.slave.get_state() for inst in self.order]
 
@@ -501,12 +538,23 @@ class Master:
                 states = self._save_states() if (settings.iterations > 1 or vs) else None
                 np.copyto(self._mem_prev, self.mem)
                 try:
-                    for k in range(settings.iterations):
-                        self._macro_step(self.t, h)
-                        if k < settings.iterations - 1:
+                    if vs is not None and vs.method == "doubling":
+                        err, ea, eb = self._doubling_step(self.t, h, states)
+                        if err > 1.0 and h > vs.min_step * (1 + 1e-9):
                             self._restore(states)
-                    ea, eb = self._bond_step(h)
-                    if vs is not None:
+                            np.copyto(self.mem, self._mem_start)
+                            self.rejected += 1
+                            self.h = max(vs.min_step, h * max(0.2, 0.9 / math.sqrt(err)))
+                            continue
+                        factor = 2.0 if err < 1e-12 else min(2.0, max(0.2, 0.9 / math.sqrt(err)))
+                        self.h = min(vs.max_step, max(vs.min_step, h * factor))
+                    else:
+                        for k in range(settings.iterations):
+                            self._macro_step(self.t, h)
+                            if k < settings.iterations - 1:
+                                self._restore(states)
+                        ea, eb = self._bond_step(h)
+                    if vs is not None and vs.method == "energy":
                         err = float(np.max(np.abs(ea - eb), initial=0.0)) / vs.tolerance_J
                         if err > 2.0 and h > vs.min_step * (1 + 1e-9):
                             self._restore(states)

@@ -242,10 +242,16 @@ class Steering(_Model):
 
 
 class VariableStep(_Model):
-    """Energy-residual (ECCO-style) step-size control."""
+    """Variable macro step: energy-residual (ECCO-style) control or step doubling."""
 
-    tolerance_J: PosNum  # noqa: N815 - unit suffix
-    """Tolerated coupling energy residual per power bond and step [J]."""
+    method: Literal["energy", "doubling"] = "energy"
+    """'energy': the power-bond energy residual of each step sets the next step;
+    'doubling': each step is also done as two half steps (FMU state rollback) and the
+    difference of the connected outputs sets the step."""
+    tolerance_J: PosNum = 1.0  # noqa: N815 - unit suffix
+    """method 'energy': tolerated coupling energy residual per power bond and step [J]."""
+    tolerance: PosNum = 1e-3
+    """method 'doubling': tolerated relative difference of the connected outputs."""
     min_step_s: PosNum
     """Smallest macro step [s]."""
     max_step_s: PosNum
