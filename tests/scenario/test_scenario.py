@@ -285,3 +285,22 @@ def test_model_documents_every_field() -> None:
         for fname, info in cls.model_fields.items():
             assert info.description, f"{cls.__name__}.{fname} has no docstring"
     assert Scenario.model_fields["track"].description
+
+
+def test_exponent_numbers_without_a_decimal_point_are_numbers() -> None:
+    """PyYAML (YAML 1.1) reads `1e-3` as a string; scenario files read it as 0.001."""
+    import yaml
+
+    from railcosim.scenario.yamlio import _Loader
+
+    text = "a: 1e-3\nb: 2.5E+2\nc: 10\nd: .5\ne: -4e-3\nname: run1e3\n"
+    assert yaml.safe_load(text)["a"] == "1e-3"  # the YAML 1.1 behaviour being fixed
+    assert yaml.load(text, Loader=_Loader) == {
+        "a": 0.001,
+        "b": 250.0,
+        "c": 10,
+        "d": 0.5,
+        "e": -0.004,
+        "name": "run1e3",
+    }
+    assert isinstance(yaml.load("c: 10", Loader=_Loader)["c"], int)

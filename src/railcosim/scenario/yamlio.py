@@ -7,6 +7,8 @@ maps a field path to the line where it is written.
 
 from __future__ import annotations
 
+import re
+
 from pathlib import Path
 from typing import Any
 
@@ -69,6 +71,24 @@ def _construct_mapping(loader: _Loader, node: yaml.MappingNode, deep: bool = Fal
 
 
 _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+# YAML 1.1 (PyYAML) reads `1e-3` (no decimal point) as a string; YAML 1.2 and every
+# engineer read it as a number. Resolve the YAML 1.2 float forms as floats.
+_FLOAT_12 = re.compile(
+    r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)(?:[eE][-+]?[0-9]+)?$"
+    r"|^[-+]?\.(?:inf|Inf|INF)$|^\.(?:nan|NaN|NAN)$"
+)
+_Loader.yaml_implicit_resolvers = {
+    k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:float"]
+    for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+_Loader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_12, list("-+0123456789."))
+# integers keep precedence (resolvers are tried in order): re-add int after float for digits
+for _first in list("-+0123456789"):
+    _Loader.yaml_implicit_resolvers[_first] = sorted(
+        _Loader.yaml_implicit_resolvers.get(_first, []),
+        key=lambda item: 0 if item[0] == "tag:yaml.org,2002:int" else 1,
+    )
 
 
 def read_yaml(path: Path, display: str, what: str = "scenario file") -> tuple[Any, LineMap]:
