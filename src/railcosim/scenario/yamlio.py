@@ -8,7 +8,6 @@ maps a field path to the line where it is written.
 from __future__ import annotations
 
 import re
-
 from pathlib import Path
 from typing import Any
 
