@@ -83,6 +83,7 @@ def run_scenario(
     ``build=False`` skips the check that the project FMUs are up to date (a sweep checks
     once before starting its workers)."""
     wall0 = time.perf_counter()
+    scenario.check_files()  # names the scenario file and field of a missing system/FMU/route
     structure = read_ssd(scenario.system)
     instances = {c: c.rstrip("0123456789") for c in structure.components}
     overrides = {k: Path(v) for k, v in scenario.resolve_fmus(instances).items()}
