@@ -139,3 +139,14 @@ def test_fmu_failure_mid_run_keeps_a_readable_log_and_records_it(tmp_path):
     run = read_run(out / "run.mcap")
     assert run.status == "error"
     assert run.channels["/fmu/vehicle"].index[-1] > 0.8  # logged up to the failure
+
+
+def test_missing_system_file_is_named_with_the_scenario_line(tmp_path, capsys):
+    scenario = _scenario_with(tmp_path, "", "missing_system")
+    text = scenario.read_text().replace(f"{ROOT / 'orchestrator'}/passive.ssd",
+                                        str(tmp_path / "nowhere.ssd"))
+    scenario.write_text(text)
+    assert main(["run", str(scenario), "--out", str(tmp_path / "out"), "--no-progress"]) == 1
+    err = capsys.readouterr().err
+    line = next(k for k, ln in enumerate(text.splitlines(), 1) if ln.startswith("system:"))
+    assert f"{scenario}:{line}: system: file not found: {tmp_path / 'nowhere.ssd'}" in err
