@@ -33,6 +33,9 @@ class LogObserver:
     def step(self, t: float, master) -> None:
         for handle, values in self._channels:
             self.logger.log(handle, t, values)
+        if not self._master.due:
+            self.logger.log(self._master, t, self._master_values)  # counted, not written
+            return
         mv, nb = self._master_values, self._nb
         mv[0] = master.last_h
         mv[1] = master.steps

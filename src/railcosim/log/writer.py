@@ -137,6 +137,11 @@ class ChannelHandle:
     _keys: tuple[str, ...] = field(default=(), repr=False)
     _n: int = field(default=0, repr=False)
 
+    @property
+    def due(self) -> bool:
+        """True when the next :meth:`RunLogger.log` call for this channel is written."""
+        return self._countdown == 1
+
 
 def _json_key(name: str) -> str:
     """``name`` as a JSON string literal, escaped for use in a %-format template."""
