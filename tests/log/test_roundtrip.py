@@ -281,3 +281,18 @@ def test_flush_and_flush_interval_close_chunks(tmp_path: Path) -> None:
         summary = make_reader(f).get_summary()
     assert len(summary.chunk_indexes) == 5
     assert summary.statistics.message_count == 5
+
+
+def test_due_tells_which_call_is_written(tmp_path: Path) -> None:
+    from railcosim.log import RunLogger, read_run
+
+    with RunLogger(
+        tmp_path / "d.mcap", scenario_text="x: 1\n", scenario_name="d", decimation=3
+    ) as log:
+        ch = log.add_channel("a", [("x", "m")])
+        pattern = []
+        for k in range(7):
+            pattern.append(ch.due)
+            log.log(ch, 0.1 * k, [float(k)])
+    assert pattern == [True, False, False, True, False, False, True]
+    assert list(read_run(tmp_path / "d.mcap").channels["/fmu/a"]["x"]) == [0.0, 3.0, 6.0]
