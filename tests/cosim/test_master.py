@@ -161,3 +161,16 @@ def test_step_doubling_adapts_the_step_and_stays_accurate(ssd_files):
     assert result.status == "ok", result.error
     assert result.steps < 3000  # larger steps on the straight
     assert np.max(np.abs(y - ref)) < 1e-4
+
+
+def test_compiled_gauss_seidel_loop_gives_the_python_loops_results(ssd_files):
+    from railcosim.cosim.cloop import load
+
+    if load() is None:
+        pytest.skip("no C compiler on this machine: the master uses its Python loop only")
+    names = ("y_w[1]", "psi_w[2]", "omega_w[3]", "v", "E_contact[1]")
+    _, c_loop = run_system(ssd_files["active"], True, 1.5, MasterSettings(step=1e-3), names=names)
+    _, py_loop = run_system(
+        ssd_files["active"], True, 1.5, MasterSettings(step=1e-3, compiled_loop=False), names=names
+    )
+    assert np.array_equal(c_loop, py_loop)

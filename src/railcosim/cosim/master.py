@@ -66,6 +66,7 @@ class MasterSettings:
     variable_step: VariableStep | None = None
     fmu_tolerance: float | None = 1e-6
     order: list[str] | None = None  # Gauss-Seidel order; default: .ssd element order
+    compiled_loop: bool = True  # Gauss-Seidel steps in C (cloop.py) when a compiler exists
 
 
 class SystemInputs(Protocol):
@@ -347,6 +348,12 @@ class Master:
             sorted(i for i in sources if i >= self.n_sys), dtype=np.intp
         )
         self._output_scale = np.zeros(len(self._connected_outputs))
+        # the Gauss-Seidel hot path in C when a compiler is available (same arithmetic)
+        from .cloop import CompiledGaussSeidel, load
+
+        use_c = self.settings.compiled_loop and self.settings.coupling == "gauss_seidel"
+        lib = load() if use_c else None
+        self._compiled = CompiledGaussSeidel(lib, self.mem, self.order) if lib else None
         self._mem_start = np.zeros_like(self.mem)
         # bonds: indices of effort and flow as each side saw them
         self.bonds = [BondBook(b.name) for b in st.bonds]
@@ -443,6 +450,8 @@ class Master:
                 s.do_step(t, h)
             for inst in self.order:
                 inst.slave.get(inst.out_vrs, inst.out_vals, len(inst.out_names), t + h)
+        elif self._compiled is not None and self.settings.extrapolation == 0:
+            self._compiled.step(t, h)
         else:
             for inst in self.order:
                 self._transfer(inst, h)

@@ -1,0 +1,120 @@
+"""The master's Gauss-Seidel macro step compiled to C (``_gsloop.c``), loaded with ctypes.
+
+Compiled once per machine into the build cache (``$RAILCOSIM_CACHE`` or
+``~/.cache/railcosim``); if no C compiler is available the master keeps its Python loop
+(same arithmetic, same results). Set ``RAILCOSIM_PYTHON_LOOP=1`` to force the Python loop.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+
+SOURCE = Path(__file__).with_name("_gsloop.c")
+
+
+class GSInstance(ctypes.Structure):
+    _fields_ = [
+        ("comp", ctypes.c_void_p),
+        ("set_real", ctypes.c_void_p),
+        ("do_step", ctypes.c_void_p),
+        ("get_real", ctypes.c_void_p),
+        ("in_vr", ctypes.c_void_p),
+        ("n_in", ctypes.c_size_t),
+        ("in_vals", ctypes.c_void_p),
+        ("in_src", ctypes.c_void_p),
+        ("out_vr", ctypes.c_void_p),
+        ("n_out", ctypes.c_size_t),
+        ("out_vals", ctypes.c_void_p),
+    ]
+
+
+_LIB: ctypes.CDLL | None = None
+_TRIED = False
+
+
+def load() -> ctypes.CDLL | None:
+    """The compiled loop, or None (no compiler, or disabled)."""
+    global _LIB, _TRIED
+    if _TRIED:
+        return _LIB
+    _TRIED = True
+    if os.environ.get("RAILCOSIM_PYTHON_LOOP"):
+        return None
+    gcc = shutil.which("gcc") or shutil.which("cc")
+    if gcc is None:
+        return None
+    code = SOURCE.read_bytes()
+    digest = hashlib.sha256(code).hexdigest()[:16]
+    base = Path(os.environ.get("RAILCOSIM_CACHE") or Path.home() / ".cache" / "railcosim")
+    lib = base / f"gsloop-{digest}.so"
+    if not lib.is_file():
+        lib.parent.mkdir(parents=True, exist_ok=True)
+        tmp = lib.with_name(f".{lib.name}.{os.getpid()}.tmp")
+        proc = subprocess.run(
+            [gcc, "-O2", "-shared", "-fPIC", "-o", str(tmp), str(SOURCE)],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+        if proc.returncode != 0:
+            return None
+        os.replace(tmp, lib)
+    _LIB = ctypes.CDLL(str(lib))
+    _LIB.rcs_gs_step.argtypes = [
+        ctypes.POINTER(GSInstance),
+        ctypes.c_int,
+        ctypes.c_void_p,
+        ctypes.c_double,
+        ctypes.c_double,
+    ]
+    _LIB.rcs_gs_step.restype = ctypes.c_int
+    return _LIB
+
+
+def _address(obj) -> int:
+    return ctypes.cast(obj, ctypes.c_void_p).value or 0
+
+
+class CompiledGaussSeidel:
+    """Binds the master's instances (in stepping order) to the compiled loop."""
+
+    def __init__(self, lib: ctypes.CDLL, mem: np.ndarray, order: list) -> None:
+        self._lib = lib
+        self._mem = mem
+        self._mem_ptr = mem.ctypes.data
+        self._keep = []  # arrays the C side points into
+        self._instances = (GSInstance * len(order))()
+        for k, inst in enumerate(order):
+            s = inst.slave
+            src = np.ascontiguousarray(inst.in_src, dtype=np.int64)
+            self._keep.append(src)
+            f = s.fmu._functions
+            self._instances[k] = GSInstance(
+                s._comp,
+                _address(f["fmi2SetReal"]),
+                _address(f["fmi2DoStep"]),
+                _address(f["fmi2GetReal"]),
+                ctypes.addressof(inst.in_vrs),
+                len(inst.in_names),
+                ctypes.addressof(inst.in_vals),
+                src.ctypes.data,
+                ctypes.addressof(inst.out_vrs),
+                len(inst.out_names),
+                ctypes.addressof(inst.out_vals),
+            )
+        self._order = order
+        self._n = len(order)
+
+    def step(self, t: float, h: float) -> None:
+        code = self._lib.rcs_gs_step(self._instances, self._n, self._mem_ptr, t, h)
+        if code >= 0:
+            inst = self._order[code // 4]
+            function = ("fmi2SetReal", "fmi2DoStep", "fmi2GetReal")[code % 4]
+            inst.slave.check(3, function, t if code % 4 < 2 else t + h)
