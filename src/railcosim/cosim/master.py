@@ -13,8 +13,10 @@ Lifecycle (each call once, in this order):
 
 Memory layout: one float64 array ``mem`` holds the system signals, then every instance's
 outputs, then every instance's inputs. The FMI get/set calls read and write ``mem``
-directly through ctypes views, and connections are one ``numpy.take`` per instance, so a
-macro step allocates nothing.
+directly through ctypes views, and connections are one gather per instance, so a macro
+step allocates nothing. The Gauss-Seidel step itself runs in C (``cloop.py``,
+``_gsloop.c``: the same gather/set/doStep/get sequence over the same arrays, without the
+Python call overhead) when a C compiler is available; otherwise in Python.
 
 Coupling: Gauss-Seidel (instances in order, each sees the newest outputs) or Jacobi (all
 see the outputs at the start of the step). Input extrapolation order 0 (hold) or 1 (the
