@@ -6,6 +6,8 @@ only array arithmetic in ``step`` (the per-step path allocates nothing).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..log import RunLogger
@@ -112,7 +114,9 @@ class NonFiniteGuard:
 
     def check(self, master) -> bool:
         block = master.mem[self._lo : self._hi]
-        if np.isfinite(block).all():
+        # the sum is finite iff every value is (outputs are far below 1e300): no temporary
+        # array on the per-step path; the offending value is searched only after a hit
+        if math.isfinite(block.sum()) or np.isfinite(block).all():
             return False
         k = int(np.nonzero(~np.isfinite(block))[0][0])
         inst, var = self._names[k]
