@@ -317,8 +317,10 @@ def make_summary(
     v_init,
     wall,
 ) -> dict:
-    def integral(comp_prefix: str, var: str) -> float:
-        return sum(v for (c, n), v in integrals.items() if c.startswith(comp_prefix) and n == var)
+    sums = _sums(integrals)
+
+    def integral(kind: str, var: str) -> float:
+        return sums[(kind, var)]
 
     traction_in = integral("traction", "P_elec")
     losses = {

@@ -210,26 +210,11 @@ class Master:
                 src_unit = st.system_connectors.get(c.start_connector)
                 src_unit = src_unit.unit if src_unit else None
             else:
-                slave = self._slaves.get(c.start_element)
-                if slave is None:
-                    problems.append(
-                        f"{where}: connection {c.describe()}: no component '{c.start_element}'"
-                    )
-                    continue
-                var = slave.variables.get(c.start_connector)
-                if var is None:
-                    problems.append(
-                        f"{where}: connection {c.describe()}: FMU "
-                        f"'{slave.fmu_path.name}' of '{c.start_element}' has no "
-                        f"variable '{c.start_connector}'"
-                    )
-                    continue
-                if var.causality != "output":
-                    problems.append(
-                        f"{where}: connection {c.describe()}: start "
-                        f"'{c.start_element}.{c.start_connector}' has causality "
-                        f"'{var.causality}', expected 'output'"
-                    )
+                var, problem = self._endpoint(
+                    c, c.start_element, c.start_connector, "output", "start", where
+                )
+                if problem:
+                    problems.append(problem)
                     continue
                 src = out_index[(c.start_element, c.start_connector)]
                 src_unit = var.unit
@@ -240,26 +225,9 @@ class Master:
                     "outputs are not supported"
                 )
                 continue
-            slave = self._slaves.get(c.end_element)
-            if slave is None:
-                problems.append(
-                    f"{where}: connection {c.describe()}: no component '{c.end_element}'"
-                )
-                continue
-            var = slave.variables.get(c.end_connector)
-            if var is None:
-                problems.append(
-                    f"{where}: connection {c.describe()}: FMU "
-                    f"'{slave.fmu_path.name}' of '{c.end_element}' has no variable "
-                    f"'{c.end_connector}'"
-                )
-                continue
-            if var.causality != "input":
-                problems.append(
-                    f"{where}: connection {c.describe()}: end "
-                    f"'{c.end_element}.{c.end_connector}' has causality "
-                    f"'{var.causality}', expected 'input'"
-                )
+            var, problem = self._endpoint(c, c.end_element, c.end_connector, "input", "end", where)
+            if problem:
+                problems.append(problem)
                 continue
             if src_unit and var.unit and src_unit != var.unit:
                 problems.append(
@@ -386,6 +354,24 @@ class Master:
         self._in_prev = np.zeros(n_in)
         self._in_sl = slice(offset, offset + n_in)
         self.system_inputs.bind(self)
+
+    def _endpoint(self, c, element: str, connector: str, causality: str, end: str, where: str):
+        """(variable, None) for a valid connection end, else (None, problem text)."""
+        slave = self._slaves.get(element)
+        if slave is None:
+            return None, f"{where}: connection {c.describe()}: no component '{element}'"
+        var = slave.variables.get(connector)
+        if var is None:
+            return None, (
+                f"{where}: connection {c.describe()}: FMU '{slave.fmu_path.name}' of "
+                f"'{element}' has no variable '{connector}'"
+            )
+        if var.causality != causality:
+            return None, (
+                f"{where}: connection {c.describe()}: {end} '{element}.{connector}' has "
+                f"causality '{var.causality}', expected '{causality}'"
+            )
+        return var, None
 
     def index_of(self, element: str, variable: str) -> int:
         """Index in ``mem`` of an output (or connected input) of an instance."""
