@@ -567,7 +567,8 @@ class Master:
                 self.bond_energy_a += ea
                 self.bond_energy_b += eb
                 self._h_prev = h
-                np.copyto(self._in_prev, self.mem[self._in_sl])
+                if settings.extrapolation == 1:  # only extrapolation reads the last inputs
+                    np.copyto(self._in_prev, self.mem[self._in_sl])
                 self.steps += 1
                 n_fixed += 1
                 self.t = self.t + h if vs is not None else t0 + n_fixed * settings.step
