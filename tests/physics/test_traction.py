@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import math
 import re
-import time
 from ctypes import byref
 from dataclasses import dataclass
 from pathlib import Path
@@ -81,7 +80,6 @@ class DriveRun:
     omega_wheel: np.ndarray
     out: dict[str, np.ndarray]
     omega_wheel_ref: float
-    seconds_per_step: float
     internal_steps: int
 
 
@@ -156,7 +154,6 @@ def run_drive(
         slave.enterInitializationMode()
         slave.setReal(u_vr, [w, v_ref])
         slave.exitInitializationMode()
-        wall = 0.0
         for k in range(n + 1):
             t = k * COMM_STEP
             slave.setReal(u_vr, [w, v_ref])
@@ -164,9 +161,7 @@ def run_drive(
             ts[k], ws[k], ys[k] = t, w, y
             if k == n:
                 break
-            t0 = time.perf_counter()
             slave.doStep(t, COMM_STEP)
-            wall += time.perf_counter() - t0
             load = load_before if t < t_step else load_after
             w += COMM_STEP * (y[0] - load) / j_wheel
         slave.terminate()
@@ -178,7 +173,6 @@ def run_drive(
         omega_wheel=ws,
         out={name: ys[:, i] for i, name in enumerate(OUTPUTS)},
         omega_wheel_ref=w_ref,
-        seconds_per_step=wall / n,
         internal_steps=steps[-1] if steps else -1,
     )
 
@@ -402,8 +396,7 @@ def test_energy_closes_over_transient(motoring_run):
 def test_drive_cost_is_one_internal_step_per_communication_step(motoring_run):
     r = motoring_run
     n = len(r.t) - 1
-    assert 0 < r.internal_steps <= 2 * n
-    assert r.seconds_per_step < 1e-3
+    assert 0 < r.internal_steps <= 2 * n  # wall time per step is measured in bench/, not here
 
 
 # --------------------------------------------------------------------------- 4./5. FMU
