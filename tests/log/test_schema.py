@@ -54,7 +54,9 @@ def test_schema_lists_variables_verbatim_with_units(logged: Path) -> None:
 
 
 def test_schema_is_valid_json_schema_and_messages_conform(logged: Path) -> None:
-    jsonschema = pytest.importorskip("jsonschema")
+    jsonschema = pytest.importorskip(
+        "jsonschema", reason="jsonschema (optional) validates the channel schemas when installed"
+    )
     schemas = _schemas(logged)
     with open(logged, "rb") as f:
         messages = [(c.topic, json.loads(m.data)) for _s, c, m in make_reader(f).iter_messages()]
