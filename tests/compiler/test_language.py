@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from railcosim.compiler import BuildError, build_fmu
+from railcosim.compiler import BuildError, UnsupportedModelicaError, build_fmu
 
 LANGUAGE = Path(__file__).parent / "language"
 
@@ -95,3 +95,68 @@ def test_subscript_zero_is_refused(tmp_path):
     msg = str(err.value)
     assert "Language.SubscriptZero" in msg
     assert "out of range" in msg or "subscript" in msg
+
+
+def _logged_run(fmu: Path, stop: float, output: list[str]):
+    """simulate_fmu with the FMU's log messages collected: (result or the exception, log)."""
+    messages: list[str] = []
+
+    def logger(env, instance, status, category, message):
+        messages.append(message.decode())
+
+    try:
+        res = simulate_fmu(str(fmu), stop_time=stop, output_interval=0.01, output=output,
+                           logger=logger)
+    except Exception as exc:  # the FMU's error status, raised by FMPy
+        return exc, messages
+    return res, messages
+
+
+def test_function_asserts_are_checked_only_where_the_call_is_evaluated(tmp_path):
+    """checkedSqrt asserts u >= 0 and is called in the branch noEvent(x > 0) only; x = 1 - t goes
+    negative at t = 1, so the run to 2 s must pass, with y = sqrt(1 - t) then 0. The
+    binding e = unitVector(n) is (1, 2, 2)/3."""
+    fmu = build_fmu("Language.FunctionAssertGuarded", [LANGUAGE], tmp_path, frontend="rumoca",
+                    use_cache=False).fmu
+    res, log = _logged_run(fmu, 2.0, ["y", "e[1]", "e[3]"])
+    assert not isinstance(res, Exception), log
+    t = res["time"]
+    assert np.max(np.abs(res["y"] - np.sqrt(np.clip(1 - t, 0, None)))) < 1e-6
+    assert res["e[1]"][0] == pytest.approx(1 / 3, rel=1e-15)
+    assert res["e[3]"][0] == pytest.approx(2 / 3, rel=1e-15)
+
+
+def test_a_violated_function_assert_stops_the_run_with_its_message(tmp_path):
+    """Without the guard the same call fails once x = 1 - t < 0: after t = 1 s, with the
+    function's message (never a NaN result)."""
+    fmu = build_fmu("Language.FunctionAssertFails", [LANGUAGE], tmp_path, frontend="rumoca",
+                    use_cache=False).fmu
+    res, log = _logged_run(fmu, 2.0, ["y"])
+    assert isinstance(res, Exception)
+    failed = [m for m in log if "checkedSqrt: u must be non-negative" in m]
+    assert failed, log
+    t_fail = float(failed[0].split("assertion failed at t=")[1].split(":")[0])
+    assert 1.0 < t_fail <= 1.02
+
+
+def test_a_function_assert_in_a_reinit_value_is_refused(tmp_path):
+    """A reinit value is evaluated at the event only; its assert cannot be a continuous
+    condition, so the build stops naming the function and the place."""
+    with pytest.raises(UnsupportedModelicaError) as err:
+        build_fmu("Language.FunctionAssertInReinit", [LANGUAGE], tmp_path, frontend="rumoca",
+                  use_cache=False)
+    msg = str(err.value)
+    assert "Language.mo:" in msg and "checkedSqrt" in msg and "reinit" in msg
+
+
+def test_record_values_of_functions(tmp_path):
+    """A function returning a record, a record as a function input and a record equation:
+    x = exp(-t), q = (x, 2 x), s = 3 + 3 x."""
+    fmu = build_fmu("Language.RecordValues", [LANGUAGE], tmp_path, frontend="rumoca").fmu
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.1,
+                       output=["x", "q.a", "q.b", "s"])
+    x = np.exp(-res["time"])
+    assert np.max(np.abs(res["x"] - x)) < 1e-8
+    assert np.max(np.abs(res["q.a"] - x)) < 1e-8
+    assert np.max(np.abs(res["q.b"] - 2 * x)) < 1e-8
+    assert np.max(np.abs(res["s"] - (3 + 3 * x))) < 1e-8

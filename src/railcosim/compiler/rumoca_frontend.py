@@ -28,6 +28,7 @@ import os
 import re
 import sys
 import tempfile
+from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -442,6 +443,16 @@ class _Ctx:
     fvalues: list[Any] = field(default_factory=list)
 
 
+@dataclass(frozen=True)
+class _Record:
+    """The value of a record expression (a record constructor or a function's record
+    output): its field values in declaration order. Only field access reads it; using a
+    record value in arithmetic or as an equation's value is refused."""
+
+    type_name: str
+    fields: tuple[Any, ...]
+
+
 def _obj(v: Any) -> np.ndarray:
     a = np.empty((), dtype=object)
     a[()] = v
@@ -527,6 +538,11 @@ class Converter:
         self.new_values: dict[int, Any] | None = None
         self.lookups = Lookups(model_name)
         self.lookup_fn: dict[int, bool] = {}
+        # assert statements of the functions called: (condition, text, message, level);
+        # None while evaluating a part whose asserts cannot be checked as continuous
+        # conditions (reinit and when values, initial equations): see _function_assert
+        self.fn_asserts: list[tuple[Any, str, str, int]] = []
+        self.fn_assert_barrier: str | None = None
 
     # ------------------------------------------------------------------ places
     def line(self, span: dict | None) -> str:
@@ -682,6 +698,19 @@ class Converter:
             return self._comprehension(i, body, ctx)
         if kind == "range":
             return self._range(i, body, ctx)
+        if kind == "record":
+            vt = self.vtypes[body["value_type"]]
+            names = [f["name"] for f in vt.get("record_fields", [])]
+            vals = tuple(self.ev(o, ctx) for o in self.node_ops[i])
+            if len(vals) != len(names) or vt.get("dimensions"):
+                return self._refuse_node(f"a record constructor of '{vt.get('record_name')}' "
+                                         f"with {len(vals)} of {len(names)} fields", i)
+            return _Record(str(vt.get("record_name")), vals)
+        if kind == "field":
+            base = self.ev(body["base"], ctx)
+            if not isinstance(base, _Record) or not 0 <= body["field"] < len(base.fields):
+                return self._refuse_node("a field access of a value that is not a record", i)
+            return base.fields[body["field"]]
         if kind == "function_value":
             if ctx is None or ctx.function != body["function"]:
                 return self._refuse_node("a function value outside its function", i)
@@ -769,6 +798,10 @@ class Converter:
 
     # arithmetic -----------------------------------------------------------------
     def _binary(self, op: str, a: Any, b: Any, i: int) -> Any:
+        if isinstance(a, _Record) or isinstance(b, _Record):
+            rec = a if isinstance(a, _Record) else b
+            return self._refuse_node(f"a record value of '{rec.type_name}' in an expression "
+                                     "(only its fields can be used)", i)
         if isinstance(a, str) or isinstance(b, str):
             if op == "add" and isinstance(a, str) and isinstance(b, str):
                 return a + b
@@ -876,15 +909,52 @@ class Converter:
 
     def _conditional(self, ops: list[int], ctx: _Ctx | None) -> Any:
         pairs = [(ops[k], ops[k + 1]) for k in range(0, len(ops) - 1, 2)]
+        fa = self.fn_asserts
+        first = len(fa)
         result = self.ev(ops[-1], ctx)
-        for cond_id, val_id in reversed(pairs):
+        # asserts of functions called in a branch hold only where that branch is taken:
+        # (branch, first, end) ranges of fn_asserts; branch None = the else part
+        recorded: list[tuple[int | None, int, int]] = [(None, first, len(fa))]
+        conds: dict[int, Any] = {}
+        for k in reversed(range(len(pairs))):
+            cond_id, val_id = pairs[k]
+            cstart = len(fa)
             c = self.ev(cond_id, ctx)
-            if _is_num(c):
-                if c:
-                    result = self.ev(val_id, ctx)
+            if _is_num(c) and c:  # the later branches and the else part are never evaluated
+                kept = fa[cstart:]
+                del fa[first:]
+                fa.extend(kept)
+                recorded, conds = [(-1 - k, first, len(fa))], {}
+                start = len(fa)
+                result = self.ev(val_id, ctx)
+                recorded.append((None, start, len(fa)))
                 continue
+            # asserts in the condition itself: reached when no earlier condition holds
+            recorded.append((-1 - k, cstart, len(fa)))
+            if _is_num(c):
+                continue
+            start = len(fa)
             v = self.ev(val_id, ctx)
+            recorded.append((k, start, len(fa)))
+            conds[k] = c
             result = self._if_else(c, v, result)
+        for branch, start, end in recorded:
+            if start == end:
+                continue
+            if branch is None:
+                earlier, own = list(conds.values()), None
+            elif branch < 0:
+                earlier, own = [c for j, c in conds.items() if j < -1 - branch], None
+            else:
+                earlier, own = [c for j, c in conds.items() if j < branch], conds[branch]
+            taken: Any = True if own is None else own
+            for c in earlier:
+                taken = self._and(taken, self._not(c))
+            if _is_num(taken) and taken:
+                continue
+            for m in range(start, end):
+                ok, text, msg, level = fa[m]
+                fa[m] = (self._or(self._not(taken), ok), text, msg, level)
         return result
 
     def _if_else(self, c: Any, a: Any, b: Any) -> Any:
@@ -1090,6 +1160,8 @@ class Converter:
         return out
 
     def _builtin(self, name: str, args: list[Any], i: int) -> Any:
+        if any(isinstance(a, _Record) for a in args):
+            return self._refuse_node(f"a record value as the argument of '{name}'", i)
         if name in ("no_event",):
             return args[0]
         if name == "smooth":
@@ -1243,6 +1315,8 @@ class Converter:
                 vals = [(a["target"], self.ev(a["rhs"], ctx)) for a in body["assignments"]]
                 for t, v in vals:
                     ctx.fvalues[t] = v
+            elif kind == "assertion":
+                self._function_assert(fn, body, ctx)
             elif kind == "for":
                 binders = self.domains[body["domain"]]["domain"]["binders"]
                 for combo in self._binder_values(body["domain"]):
@@ -1253,6 +1327,38 @@ class Converter:
                 raise self.refuse(
                     f"statement '{kind}' in function '{fn['name']}'", self.where_node(call)
                 )
+
+    def _function_assert(self, fn: dict, body: dict, ctx: _Ctx) -> None:
+        """``assert(condition, message, level)`` in a function: a condition that is true at
+        build time is dropped, any other becomes a checked condition of the model, like a
+        model's assert, with the function's inputs substituted (so it is checked wherever
+        the call is evaluated, guarded by the if-branches that contain the call)."""
+        ok = self.ev(body["condition"], ctx)
+        where = self.line((body.get("provenance") or {}).get("span"))
+        if isinstance(ok, (np.ndarray, str)):
+            raise self.refuse(f"an assert condition that is not a Boolean scalar in function "
+                              f"'{fn['name']}'", where)
+        if _is_num(ok) and ok:
+            return
+        if self.fn_assert_barrier is not None:
+            raise self.refuse(f"an assert in function '{fn['name']}' called from "
+                              f"{self.fn_assert_barrier}", where)
+        level = 1 if body.get("level") == "warning" else 0
+        try:
+            msg = self._message(body["message"], ctx)
+        except UnsupportedModelicaError:
+            msg = "assertion"
+        text = f"{self._text(body['condition'])} (in function '{fn['name']}', {where})"
+        self.fn_asserts.append((float(ok) if _is_num(ok) else ok, text, msg, level))
+
+    @contextmanager
+    def _no_function_asserts(self, place: str) -> Iterator[None]:
+        saved = self.fn_assert_barrier
+        self.fn_assert_barrier = place
+        try:
+            yield
+        finally:
+            self.fn_assert_barrier = saved
 
     def _comprehension(self, i: int, body: dict, ctx: _Ctx | None) -> np.ndarray:
         """``{e for k in lo:hi}``: the array of ``e`` at each value of the iterator (bounds
@@ -1503,7 +1609,8 @@ class Converter:
         for sym, node, v in always_rows:
             rows.append(sym - ca.SX(self.ev(node)))
             texts.append(f"{v['name']} = {self._text(node)}  [{self.where_var(v)}]")
-        reinits = self._reinits(states) + self._discrete_updates(states)
+        with self._no_function_asserts("a when-equation or reinit"):
+            reinits = self._reinits(states) + self._discrete_updates(states)
         for sc, d in self.extra_states:
             states.append(sc)
             derivs.append(d)
@@ -1532,14 +1639,16 @@ class Converter:
                     f"{where}: model '{self.name}': the initialization is over-determined: "
                     f"'{var['name']}' has fixed = true and an initial equation"
                 )
-            value = self.ev(entry["value"])
+            with self._no_function_asserts("an initial equation"):
+                value = self.ev(entry["value"])
             if isinstance(value, (np.ndarray, str)):
                 raise self.refuse(f"an initial equation of '{var['name']}' with an array value",
                                   where)
             held[0].fixed = False
             extra_init.append(held[0].sym - ca.SX(value))
             extra_init_text.append(f"{var['name']} = {self._text(entry['value'])}  [{where}]")
-        irows, itexts = self.residuals("initialization_equation_operations")
+        with self._no_function_asserts("an initial equation"):
+            irows, itexts = self.residuals("initialization_equation_operations")
         irows += extra_init
         itexts += extra_init_text
         asserts, assert_rows = self._asserts()
@@ -1852,7 +1961,7 @@ class Converter:
             text = k
         return f"not {text}" if negate else text
 
-    def _message(self, i: int) -> str:
+    def _message(self, i: int, ctx: _Ctx | None = None) -> str:
         """Static text of an assert message: string literals joined by ``+``, and
         ``String(x, ...)`` shown as ``{x}`` (the expression's text, not its value: the
         runtime reports messages as fixed text)."""
@@ -1860,10 +1969,10 @@ class Converter:
         if kind == "literal" and "string" in body:
             return str(body["string"])
         if kind == "binary" and body.get("operator") == "add":
-            return self._message(body["lhs"]) + self._message(body["rhs"])
+            return self._message(body["lhs"], ctx) + self._message(body["rhs"], ctx)
         if kind == "string_conversion":
             return "{" + self._text(body["value"]) + "}"
-        val = self.ev(i)
+        val = self.ev(i, ctx)
         return val if isinstance(val, str) else "assertion"
 
     def _asserts(self) -> tuple[list[Assertion], list[tuple[str, Any]]]:
@@ -1891,6 +2000,15 @@ class Converter:
             if isinstance(ok, (bool, np.bool_)):
                 ok = float(ok)
             rows.append((name, ok))
+            out.append(Assertion(name, cond_text, msg, level))
+        seen: set[tuple[str, str]] = set()
+        for ok, cond_text, msg, level in self.fn_asserts:
+            key = (str(ok), msg)
+            if key in seen:  # the same call evaluated twice (e.g. a binding read twice)
+                continue
+            seen.add(key)
+            name = f"_assert{len(out) + 1}"
+            rows.append((name, float(ok) if _is_num(ok) else ok))
             out.append(Assertion(name, cond_text, msg, level))
         return out, rows
 

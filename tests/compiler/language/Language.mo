@@ -112,4 +112,68 @@ package Language "Test models: language constructs, supported or refused"
     x = {time, 2*time};
     y = x[0];
   end SubscriptZero;
+  function checkedSqrt "sqrt with an assert on its argument"
+    input Real u;
+    output Real y;
+  algorithm
+    assert(u >= 0, "checkedSqrt: u must be non-negative");
+    y := sqrt(u);
+  end checkedSqrt;
+  function unitVector "v/|v|, asserting |v| > 0"
+    input Real v[:];
+    output Real e[size(v, 1)];
+  algorithm
+    assert(sqrt(v*v) > 1e-12, "unitVector: v is the zero vector");
+    e := v/sqrt(v*v);
+  end unitVector;
+  model FunctionAssertGuarded "a function assert inside the branch that is taken: never violated"
+    parameter Real n[3] = {1, 2, 2} "direction";
+    final parameter Real e[3] = unitVector(n) "unit vector of n (asserted at the binding)";
+    Real x(start = 1, fixed = true);
+    Real y "sqrt(x) while x > 0, else 0";
+  equation
+    der(x) = -1;
+    y = if noEvent(x > 0) then checkedSqrt(x) else 0;
+  end FunctionAssertGuarded;
+  model FunctionAssertFails "a function assert violated when x = 1 - t becomes negative"
+    Real x(start = 1, fixed = true);
+    Real y;
+  equation
+    der(x) = -1;
+    y = checkedSqrt(x);
+  end FunctionAssertFails;
+  model FunctionAssertInReinit "refused: a function assert in a reinit value"
+    Real x(start = 1, fixed = true);
+  equation
+    der(x) = -1;
+    when x < 0.5 then
+      reinit(x, checkedSqrt(x));
+    end when;
+  end FunctionAssertInReinit;
+  record Pair "two values"
+    Real a;
+    Real b;
+  end Pair;
+  function makePair "a record built in a function"
+    input Real x;
+    output Pair p;
+  algorithm
+    p := Pair(a = x, b = 2*x);
+  end makePair;
+  function pairSum "a record as a function input"
+    input Pair p;
+    output Real s;
+  algorithm
+    s := p.a + p.b;
+  end pairSum;
+  model RecordValues "record values from functions: field access, record inputs, record equations"
+    parameter Pair k(a = 1, b = 2);
+    Real x(start = 1, fixed = true) "x = exp(-k.a t)";
+    Pair q "q = makePair(x) = (x, 2 x)";
+    Real s "pairSum(k) + pairSum(makePair(x)) = 3 + 3 x";
+  equation
+    der(x) = -k.a*x;
+    q = makePair(x);
+    s = pairSum(k) + pairSum(makePair(x));
+  end RecordValues;
 end Language;

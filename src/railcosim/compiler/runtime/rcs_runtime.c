@@ -417,7 +417,19 @@ static int rcs_eval(rcs_inst_t* I, double t, const double* x, double* dx, double
         return RCS_EV_FAIL;
     }
     if (strict && !rcs_all_finite(dx, RCS_NX, w, RCS_NW, g, RCS_NZ)) {
-        /* slow path only on failure: name the first non-finite variable */
+        /* slow path only on failure.  A violated level-error assert of the same evaluation
+         * is the cause to report (e.g. a function's assert on the argument of a sqrt). */
+        for (i = 0; i < RCS_NA; i++) {
+            int slot = rcs_assert_slot[i];
+            double value = (slot >= RCS_OFF_W && slot < RCS_OFF_W + RCS_NW) ? w[slot - RCS_OFF_W]
+                                                                           : d->v[slot];
+            if (rcs_assert_level[i] == 0 && !(value >= 0.5)) {
+                RCS_ERR(I, "assertion failed at t=%.17g: %s (condition '%s')", t,
+                        rcs_assert_text[i], rcs_assert_cond[i]);
+                return RCS_EV_NONFIN;
+            }
+        }
+        /* name the first non-finite variable */
         for (i = 0; i < RCS_NX; i++) {
             if (!isfinite(dx[i])) {
                 RCS_ERR(I, "variable '%s' is %s at t=%.17g", rcs_slot_name(RCS_OFF_DX + i),
