@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 from scipy.integrate import quad
 
 from railcosim.compiler import UnsupportedModelicaError, build_fmu
@@ -135,3 +135,21 @@ def test_string_constant_beside_a_parameter_subscript(tmp_path):
     fmu = build_fmu("Builtins.StringConstantBesideSubscript", [BUILTINS], tmp_path).fmu
     res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.5, output=["x"])
     assert abs(res["x"][-1] - 2.0) < 1e-9
+
+
+def test_diagonal_and_subscripts_by_an_integer_parameter_array(fmu):
+    """der(x) = -diagonal(d) x gives x[k] = exp(-d[k] t); y = x[seq[1]] = x[3]; z =
+    sum_k d[seq[k]] x[k]. seq is consumed at build time, so it is exported as a constant
+    (a tunable seq would silently not change the subscripts)."""
+    path = fmu("DiagonalAndIndexArray")
+    res = _run(path, ["x[1]", "x[2]", "x[3]", "y", "z", "w"])
+    t = res["time"]
+    x = [np.exp(-k * t) for k in (1.0, 2.0, 3.0)]
+    for k in range(3):
+        assert np.max(np.abs(res[f"x[{k + 1}]"] - x[k])) < 1e-8
+    assert np.max(np.abs(res["y"] - x[2])) < 1e-8
+    assert np.max(np.abs(res["z"] - (3 * x[0] + 1 * x[1] + 2 * x[2]))) < 1e-8
+    assert np.max(np.abs(res["w"] - t)) < 1e-12
+    md = read_model_description(str(path))
+    seq = {v.name: v for v in md.modelVariables if v.name.startswith("seq[")}
+    assert seq and all(v.variability == "constant" for v in seq.values()), seq

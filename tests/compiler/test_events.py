@@ -259,14 +259,37 @@ def test_when_initial_fires_once_at_initialization(fmu):
     assert np.max(np.abs(res["x"] - (3 + res["time"]))) < 1e-12
 
 
-def test_a_clocked_sample_is_refused_not_tracked_between_ticks(tmp_path):
+def test_a_clocked_boolean_sample_holds_the_left_limit_between_ticks(fmu):
     """``y = sample(u, c)`` holds the left limit of u at each tick of c (Modelica 3.5,
-    sec. 16.5.1); the embedded runtime made y follow u between ticks and took the new
-    value of a u that steps at a tick (MSL Clocked.BooleanSignals.Sample1 was off by one
-    tick), so the construct is refused naming the variable and the line."""
-    with pytest.raises(UnsupportedModelicaError) as err:
-        build_fmu("Events.ClockedSample", [EVENTS], tmp_path, frontend="rumoca",
-                  use_cache=False)
-    msg = str(err.value)
-    assert "Events.mo:" in msg and "clocked variable 'y'" in msg and "sample()" in msg
-    assert "\n" not in msg
+    sec. 16.5.1): u = time >= 0.1 steps at t = 0.1, itself a tick of the 20 ms clock, so
+    y is false up to the tick at 0.12 and true from then on, constant between ticks. (The
+    runtime once made y follow u between ticks and took the value after the step: MSL
+    Clocked.BooleanSignals.Sample1 was off by one tick.)"""
+    res = simulate_fmu(
+        str(fmu("ClockedSample")), stop_time=0.2, output_interval=0.005,
+        relative_tolerance=1e-10, output=["y", "u"],
+    )
+    t = res["time"]
+    tick = np.floor(t / 0.02 + 1e-9) * 0.02  # the last tick at or before t
+    expected = tick > 0.1 + 1e-9
+    assert np.array_equal(res["y"].astype(bool), expected), (t, res["y"])
+    assert np.array_equal(res["u"].astype(bool), t >= 0.1 - 1e-12)
+
+
+def test_periodic_clock_partition_with_previous_sample_and_hold(fmu):
+    """Ticks t_k = k/4 (k = 0 at initialization). us_k is the left limit of u at t_k
+    (Modelica 3.5, sec. 16.5.1): exp(-t_k), plus 10 only after the step at t = 0.5 (the
+    tick at 0.5 still sees the value before the step); y_k = y_(k-1) + us_k / 4, held
+    between ticks. Reference: the recurrence evaluated here."""
+    res = simulate_fmu(
+        str(fmu("ClockedSum")), stop_time=1.6, output_interval=0.05, relative_tolerance=1e-10,
+        output=["us", "y", "yh", "x"],
+    )
+    tk = np.arange(0, 7) * 0.25
+    us_k = np.exp(-tk) + np.where(tk > 0.5, 10.0, 0.0)
+    y_k = np.cumsum(0.25 * us_k)
+    k = np.floor(res["time"] / 0.25 + 1e-9).astype(int)
+    assert np.max(np.abs(res["us"] - us_k[k])) < 1e-8
+    assert np.max(np.abs(res["y"] - y_k[k])) < 1e-8
+    assert np.max(np.abs(res["yh"] - y_k[k])) < 1e-8
+    assert np.max(np.abs(res["x"] - np.exp(-res["time"]))) < 1e-8

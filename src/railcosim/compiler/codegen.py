@@ -7,6 +7,7 @@ names and start values; ``model_casadi.c`` holds the CasADi functions
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from dataclasses import dataclass, field
@@ -17,7 +18,7 @@ import casadi as ca
 import numpy as np
 
 from . import index1
-from .errors import StructuralError
+from .errors import StructuralError, UnsupportedModelicaError
 from .frontend import FlatModel, Scalar
 
 NEWTON_OPTIONS = {"abstol": 1e-12, "abstolStep": 1e-14, "max_iter": 60}
@@ -467,7 +468,8 @@ def generate(fm: FlatModel) -> Generated:
         "rcs_jvp": f_jvp,
     }
     if fm.reinits:
-        functions["rcs_event"] = _event_function(fm, x, u, p, pc, t, sw)
+        functions["rcs_event"] = _event_function(fm, x, u, p, pc, t, sw,
+                                                 None if nl else w_e)
     return Generated(
         layout=layout,
         functions=functions,
@@ -488,13 +490,16 @@ def generate(fm: FlatModel) -> Generated:
     )
 
 
-def _event_function(fm: FlatModel, x, u, p, pc, t, sw) -> ca.Function:
+def _event_function(fm: FlatModel, x, u, p, pc, t, sw, w_expr) -> ca.Function:
     """rcs_event: the reinit() of every when-clause whose condition became true.
 
     ``sw_pre`` are the switches before the event, ``sw`` after it; a clause fires when
     its condition is true with ``sw`` and false with ``sw_pre`` (Modelica: edge). The
     values use the variables at the event time (the pre values: ``w`` is consistent with
-    ``x`` before the reinit)."""
+    ``x`` before the reinit). A left-limit value (``sample(u, clock)``) uses the relations
+    before the event: ``w`` is replaced by its solution ``w_expr`` (of x, u, p, pc, t, sw)
+    with ``sw_pre``; a model whose algebraics are solved by Newton has no such expression,
+    so a left-limit value that reads algebraics there is refused when relations exist."""
     pre = list(getattr(fm, "switch_pre", []) or [])
     sw_pre = _vec(
         [
@@ -506,6 +511,16 @@ def _event_function(fm: FlatModel, x, u, p, pc, t, sw) -> ca.Function:
     x_new = [x[k] for k in range(x.numel())]
     fired = ca.SX(0)
     for r in fm.reinits:
+        if r.left_limit and sw.numel():
+            value = ca.SX(r.value)
+            if w.numel() and ca.depends_on(value, w):
+                if w_expr is None:
+                    raise UnsupportedModelicaError(
+                        f"{r.text}: sample() of an expression that reads algebraic variables "
+                        "in a model with nonlinear blocks (its left limit at the tick) is not "
+                        f"supported by the embedded compiler (model '{fm.name}')")
+                value = ca.substitute(value, w, ca.substitute(w_expr, sw, sw_pre))
+            r = dataclasses.replace(r, value=ca.substitute(value, sw, sw_pre))
         now = ca.SX(r.condition)
         before = ca.substitute(now, sw, sw_pre) if sw.numel() else now
         fire = ca.logic_and(now, ca.logic_not(before))

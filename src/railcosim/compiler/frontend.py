@@ -86,6 +86,9 @@ class Reinit:
     condition: Any  # SX of the switches (and parameters): 1 = true
     value: Any  # SX of x, w, u, p, pc, t (pre values at the event)
     text: str
+    #: the value is a left limit (sample(u, clock)): relations and the algebraics that
+    #: depend on them take their values from before the event (codegen)
+    left_limit: bool = False
 
 
 @dataclass

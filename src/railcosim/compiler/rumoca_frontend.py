@@ -74,7 +74,6 @@ STORAGE_KEYS = (
 #: storage sections whose content the embedded runtime cannot execute
 UNSUPPORTED_SECTIONS = {
     "model_event_transactions": "when-equations / reinit",
-    "previous_values": "previous()/pre() of clocked variables",
     "terminals": "terminal()",
     "delays": "delay()",
 }
@@ -522,6 +521,18 @@ class Converter:
             for k, r in enumerate(st["relations"])
             if "relation" in r
         }
+        # relations on time that rumoca lists as time events only (`if time >= 0.5 then
+        # ...` in an equation): the comparison node with the event's source span. They are
+        # event switches too, so that the value before the instant is the left limit
+        # (sample() at a coincident clock tick) and the integrator stops at the instant.
+        spans = {json.dumps(ev.get("provenance", {}).get("span"), sort_keys=True)
+                 for ev in st.get("time_events", []) if isinstance(ev, dict)}
+        self.time_event_nodes = {
+            i for i, node in enumerate(self.nodes)
+            if "binary" in node and node["binary"].get("operator") in RELATION_OPS
+            and i < len(self.prov) and isinstance(self.prov[i], dict)
+            and json.dumps(self.prov[i].get("span"), sort_keys=True) in spans
+        }
         self.relations: list[Relation] = []
         self.indicator_rows: list[Any] = []
         self.indicators: list[Scalar] = []
@@ -534,6 +545,7 @@ class Converter:
         self.varying: set[str] = set()
         self.in_equations = False
         self.in_reinit = False
+        self.in_partition = False  # evaluating an equation of a clock partition
         self.cond_mode = False
         self.new_values: dict[int, Any] | None = None
         self.lookups = Lookups(model_name)
@@ -589,20 +601,18 @@ class Converter:
                     and br[0].get("activation") == "always" and len(br[0].get("values", [])) == 1
                     and owner.get("structure") is None):
                 self.always[owner["targets"][0]] = br[0]["values"][0]["value"]
-        # A clocked variable defined by an equation of its partition (y = sample(u, c),
-        # hold, y = 2*x of clocked x) holds its tick value between ticks; rumoca lowers it
-        # to an equation that holds always (sample(u) -> pre(u)), which would track u
-        # between ticks and take the new value of a u that jumps at a tick: refused.
+        # A clocked Boolean/Integer variable (y = sample(u, c), y = previous(y) + 1) is
+        # listed like one defined always (sample(u) lowered to pre(u)); it is an equation
+        # of its clock partition instead: solved at the ticks, held between them.
+        self.clocked_values: dict[int, int] = {}  # variable -> value node
         for own in self.st.get("clock_ownerships", []):
             var = own.get("variable")
             if var in self.always:
-                v = self.variables[var]
-                what = "sample()" if own.get("sampled") else "an equation of a clock partition"
-                raise self.refuse(
-                    f"the clocked variable '{v['name']}' defined by {what} (its value held "
-                    "between clock ticks)",
-                    self.where_var(v),
-                )
+                self.clocked_values[var] = self.always.pop(var)
+        #: clocked variable -> its clock (index into 'clocks')
+        self.clock_of: dict[int, int] = {
+            own["variable"]: own["clock"] for own in self.st.get("clock_ownerships", [])
+        }
         self.sw_pre: dict[str, Any] = {}  # switch name -> its value before the event
         for v in self.variables:
             dims = self.dims(v["value_type"])
@@ -679,7 +689,8 @@ class Converter:
                 return self._not(x)
             return self._refuse_node(f"unary operator '{op}'", i)
         if kind == "binary":
-            if ctx is None and i in self.relation_of_node and self.in_equations:
+            if ctx is None and self.in_equations and (
+                    i in self.relation_of_node or i in self.time_event_nodes):
                 return self._relation(i, body)
             return self._binary(body["operator"], self.ev(body["lhs"], ctx),
                                 self.ev(body["rhs"], ctx), i)
@@ -755,6 +766,9 @@ class Converter:
                     f"edge/change/pre of '{name}' in a when-condition ('{name}' depends on "
                     f"{', '.join(sorted(other))} other than through relations)", i)
             return self._pre_of(value) if ck == "pre_discrete_value" else value
+        if ck == "previous" and self.new_values is not None and self.in_partition:
+            # previous(v) at a clock tick: v's held value from the tick before
+            return self.sym[self.st["previous_values"][cv]["variable"]]
         if ck in ("discrete_real", "discrete_value") and self.new_values is not None:
             # the value after the update (solved for in a when-equation)
             if cv not in self.new_values:
@@ -1006,8 +1020,9 @@ class Converter:
         return sw_sym
 
     def _clock_switch(self, c: int) -> Any:
-        """sample(start, interval): a held state ``next`` (start value: start), the event
-        switch of ``time >= next`` and the update ``next := next + interval`` at each tick."""
+        """sample(start, interval) and periodic clocks: a held tick counter ``k`` (start
+        value 0), the event switch of ``time >= start + k*interval`` and the update
+        ``k := k + 1`` at each tick (tick times without accumulated rounding)."""
         if c in self.clock_switch:
             return self.clock_switch[c]
         clock = self.st["clocks"][c]
@@ -1019,15 +1034,16 @@ class Converter:
         lat = per["lattice"]
         period = lat["period"]["num"] / lat["period"]["den"]
         phase = lat["phase"]["num"] / lat["phase"]["den"]
-        name = f"_sample{c + 1}_next"
-        nxt = ca.SX.sym(name)
-        sc = Scalar(name, "state", sym=nxt, start=float(phase), fixed=True, protected=True,
-                    description=f"next tick of sample({phase:g}, {period:g})")
+        name = f"_sample{c + 1}_count"
+        count = ca.SX.sym(name)
+        sc = Scalar(name, "state", sym=count, start=0.0, fixed=True, protected=True,
+                    description=f"ticks of sample({phase:g}, {period:g}) so far")
         d = ca.SX.sym(f"der({name})")
         self.extra_states.append((sc, d))
-        sw = self._new_switch(f"sample({phase:g}, {period:g})", self.time - nxt,
-                              "greater_equal", initial_edge=True)
-        self.extra_reinits.append((name, sw, nxt + period))
+        sw = self._new_switch(f"sample({phase:g}, {period:g})",
+                              self.time - (phase + count * period), "greater_equal",
+                              initial_edge=True)
+        self.extra_reinits.append((name, sw, count + 1))
         self.clock_switch[c] = sw
         return sw
 
@@ -1091,14 +1107,22 @@ class Converter:
                 if not (a.get("evaluable") or stype in ("integer", "boolean", "enumeration")
                         or var["role"] == "constant"):
                     continue
-                if self.sym[vi] is None or isinstance(self.sym[vi], np.ndarray):
-                    continue  # String parameters have no symbol; arrays are not folded here
-                self._structural[self.sym[vi].name()] = (self.sym[vi], a["binding"])
+                if self.sym[vi] is None:
+                    continue  # String parameters have no symbol
+                for k, e in enumerate(self._elements(self.sym[vi])):
+                    self._structural[e.name()] = (a["binding"], k)
+            self._folded: set[str] = set()
         for _ in range(20):
             syms = [s for s in ca.symvar(v) if s.name() in self._structural]
             if not syms:
                 break
-            vals = [ca.SX(self.ev(self._structural[s.name()][1])) for s in syms]
+            vals = []
+            for s in syms:
+                node, k = self._structural[s.name()]
+                value = self.ev(node)
+                vals.append(ca.SX(self._elements(value)[k] if isinstance(value, np.ndarray)
+                                  else value))
+                self._folded.add(s.name())
             v = ca.substitute(v, ca.vertcat(*syms), ca.vertcat(*vals))
         return v
 
@@ -1242,6 +1266,13 @@ class Converter:
                 [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]],
                 dtype=object,
             )
+        if name == "diagonal":
+            v = np.asarray(args[0], dtype=object).reshape(-1)
+            out = np.empty((len(v), len(v)), dtype=object)
+            for r in range(len(v)):
+                for c in range(len(v)):
+                    out[r, c] = v[r] if r == c else 0
+            return out
         if name == "identity":
             n = int(_to_float(args[0]))
             out = np.empty((n, n), dtype=object)
@@ -1618,7 +1649,7 @@ class Converter:
             texts.append(f"der({sc.name}) = 0 (sample clock)")
         index = {x.name: k for k, x in enumerate(states)}
         for name, sw, value in self.extra_reinits:
-            reinits.append(Reinit(index[name], sw, value, f"{name} := {name} + interval"))
+            reinits.append(Reinit(index[name], sw, value, f"{name} := {name} + 1"))
         rows += self.indicator_rows
         texts += [f"{r.indicator} = {r.text} (event indicator)" for r in self.relations]
         self.in_equations = False
@@ -1677,6 +1708,9 @@ class Converter:
         ires = ca.vertcat(*[ca.SX(r) for r in irows]) if irows else ca.SX(0, 1)
         self._check_parameters(params, calc, [res, ires], states)
         params = [p for p in params if p.value is not None]
+        for p in params:  # consumed at build time (a subscript): a constant, not tunable
+            if p.name in getattr(self, "_folded", ()):
+                p.structural = True
         return FlatModel(
             name=self.name,
             description="",
@@ -1834,8 +1868,14 @@ class Converter:
         """when-equations of discrete variables as updates of their held states."""
         out: list[Reinit] = []
         index = {s.name: k for k, s in enumerate(states)}
+        partitions: dict[int, list[tuple[Any, dict[int, Any], str, str]]] = {}
         for eq in self.st["discrete_real_equations"]:
             where = self.where_node(eq["residual"])
+            if eq.get("activation") == "always" and self.clock_of:
+                clock, r, new = self._partition_equation(eq["residual"], where)
+                partitions.setdefault(clock, []).append(
+                    (r, new, where, self._eq_text(eq["residual"])))
+                continue
             cond = self._activation(eq.get("activation"), where)
             self.new_values = {}
             try:
@@ -1852,8 +1892,17 @@ class Converter:
             value = ca.substitute(tgt - r / slope, tgt, ca.SX(0))  # r is linear in tgt
             text = f"when ... then {self._eq_text(eq['residual'])}"
             out.append(Reinit(index[self.sym[vi].name()], ca.SX(cond), value, text))
+        for vi, node in self.clocked_values.items():
+            where = self.where_node(node)
+            clock, r, new = self._partition_equation(node, where, target=vi)
+            text = f"{self.variables[vi]['name']} = {self._text(node)}  [{where}]"
+            partitions.setdefault(clock, []).append((r, new, where, text))
+        for clock, eqs in partitions.items():
+            out.extend(self._partition_updates(clock, eqs, index))
         for owner in self.st["discrete_value_owners"]:
-            if len(owner.get("targets", [])) == 1 and owner["targets"][0] in self.always:
+            if len(owner.get("targets", [])) == 1 and (
+                    owner["targets"][0] in self.always
+                    or owner["targets"][0] in self.clocked_values):
                 continue
             if owner.get("structure") is not None or len(owner["targets"]) != 1:
                 raise self.refuse("a when-equation assigning several discrete variables at once",
@@ -1872,6 +1921,92 @@ class Converter:
                 text = f"when ... then {var['name']} = {self._text(node)}"
                 out.append(Reinit(index[var["name"]], ca.SX(cond), ca.SX(value), text))
         return out
+
+    def _partition_equation(self, node: int, where: str, target: int | None = None
+                            ) -> tuple[int, Any, dict[int, Any]]:
+        """An equation of a clock partition (``y = previous(y) + T*u``, ``u = sample(x, c)``):
+        its residual with the clocked variables as their values after the tick (``new(v)``
+        symbols) and ``previous(v)`` as the held value; returns (clock, residual, new).
+        ``node`` is the residual, or with ``target`` the value of ``target = value``."""
+        # one new(v) symbol per clocked variable, shared by all equations of the partitions
+        self.new_values = self.__dict__.setdefault("_tick_values", {})
+        self.in_partition = True
+        try:
+            r = self._update_value(node)
+            if target is not None:
+                if target not in self.new_values:
+                    self.new_values[target] = ca.SX.sym(
+                        f"new({self.variables[target]['name']})")
+                r = self.new_values[target] - ca.SX(r)
+            new = {vi: sym for vi, sym in self.new_values.items()
+                   if ca.depends_on(ca.SX(r), sym)}
+        finally:
+            self.new_values = None
+            self.in_partition = False
+        clocks = {self.clock_of.get(vi) for vi in new}
+        if None in clocks or not new:
+            names = [self.variables[vi]["name"] for vi in new if vi not in self.clock_of]
+            raise self.refuse(
+                "a discrete equation outside when and outside a clock partition"
+                + (f" (of {', '.join(names)})" if names else ""), where)
+        if len(clocks) > 1:
+            raise self.refuse("an equation relating variables of different clocks (use "
+                              "sample/hold between them)", where)
+        for vi in new:
+            if self.dims(self.variables[vi]["value_type"]):
+                raise self.refuse(f"a clocked array '{self.variables[vi]['name']}'", where)
+        return clocks.pop(), ca.SX(r), new
+
+    def _partition_updates(self, clock: int, eqs: list[tuple[Any, dict[int, Any], str, str]],
+                           index: dict[str, int]) -> list[Reinit]:
+        """The equations of one clock partition, solved at each tick: every equation must
+        determine one clocked variable explicitly (sorted; an algebraic loop between clocked
+        variables is refused). The values after the tick are updates of the held states at
+        the tick event (all from the values before the tick), with previous(v) the held
+        value of v."""
+        unknowns: dict[int, Any] = {}
+        for _, new, _, _ in eqs:
+            unknowns.update(new)
+        if len(unknowns) != len(eqs):
+            names = ", ".join(sorted(self.variables[vi]["name"] for vi in unknowns))
+            raise self.refuse(f"a clock partition with {len(eqs)} equations for "
+                              f"{len(unknowns)} clocked variables ({names})", eqs[0][2])
+        syms = unknowns  # each solved value is in the pre-tick values only: the solved
+        solved: dict[int, Any] = {}  # ones are substituted into the pending equations
+        texts: dict[int, str] = {}
+        pending = [(r, where, text) for r, _, where, text in eqs]
+        while pending:
+            for k, (r, where, text) in enumerate(pending):
+                open_ = [vi for vi, sym in syms.items()
+                         if vi not in solved and ca.depends_on(r, sym)]
+                if len(open_) != 1:
+                    continue
+                (vi,) = open_
+                tgt = syms[vi]
+                slope = ca.jacobian(r, tgt)
+                if ca.depends_on(slope, tgt) or (slope.is_constant() and float(slope) == 0.0):
+                    raise self.refuse(f"a clocked equation that is not explicit in "
+                                      f"'{self.variables[vi]['name']}'", where)
+                solved[vi] = ca.substitute(tgt - r / slope, tgt, ca.SX(0))
+                texts[vi] = text
+                rest = []
+                for r2, w2, t2 in pending[:k] + pending[k + 1:]:
+                    rest.append((ca.substitute(r2, tgt, solved[vi]), w2, t2))
+                pending = rest
+                break
+            else:
+                names = ", ".join(sorted(self.variables[vi]["name"] for vi in syms
+                                         if vi not in solved))
+                raise self.refuse(f"an algebraic loop between the clocked variables {names}",
+                                  pending[0][1])
+        tick = self._clock_switch(clock)
+        # continuous-time values enter a clocked partition only through sample(), whose
+        # value is the left limit at the tick (also where other variables use it)
+        return [
+            Reinit(index[self.sym[vi].name()], ca.SX(tick), value,
+                   f"at each tick of clock {clock + 1}: {texts[vi]}", left_limit=True)
+            for vi, value in solved.items()
+        ]
 
     def _pre_of(self, expr: Any) -> Any:
         """``expr`` (of relation switches) with every switch replaced by its pre value."""

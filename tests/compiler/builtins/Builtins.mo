@@ -131,4 +131,17 @@ package Builtins "Built-in functions, enumerations, der(expr), a table-interpola
   equation
     der(x) = a[k];
   end StringConstantBesideSubscript;
+  model DiagonalAndIndexArray "diagonal(); a subscript given by an Integer parameter array"
+    parameter Integer seq[3] = {3, 1, 2} "a permutation, read in subscripts";
+    parameter Real d[3] = {1, 2, 3} "decay rates [1/s]";
+    Real x[3](each start = 1, each fixed = true) "x[k] = exp(-d[k] t)";
+    Real y "x[seq[1]] = x[3]";
+    Real z "sum of d[seq[k]] x[k]";
+    Real w "seq[2] time (seq also read as a value)";
+  equation
+    der(x) = -diagonal(d)*x;
+    y = x[seq[1]];
+    z = sum(d[seq[k]]*x[k] for k in 1:3);
+    w = seq[2]*time;
+  end DiagonalAndIndexArray;
 end Builtins;

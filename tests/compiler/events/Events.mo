@@ -191,4 +191,17 @@ package Events "when/reinit with state events located by the runtime"
   equation
     y = sample(u, c);
   end ClockedSample;
+  model ClockedSum "A periodic clock partition: y accumulates the samples of u"
+    Real x(start = 1, fixed = true) "x = exp(-t)";
+    Real u = x + (if time >= 0.5 then 10 else 0) "steps by 10 at t = 0.5 s, a tick of c";
+    Clock c = Clock(1, 4) "periodic clock, 0.25 s";
+    Real us "sample(u, c): the left limit of u at each tick";
+    Real y(start = 0) "y = previous(y) + 0.25 us";
+    Real yh "hold(y): y between ticks";
+  equation
+    der(x) = -x;
+    us = sample(u, c);
+    y = previous(y) + 0.25*us;
+    yh = hold(y);
+  end ClockedSum;
 end Events;
