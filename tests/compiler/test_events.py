@@ -293,3 +293,25 @@ def test_periodic_clock_partition_with_previous_sample_and_hold(fmu):
     assert np.max(np.abs(res["y"] - y_k[k])) < 1e-8
     assert np.max(np.abs(res["yh"] - y_k[k])) < 1e-8
     assert np.max(np.abs(res["x"] - np.exp(-res["time"]))) < 1e-8
+
+
+def test_clock_transfers_read_new_values_at_coincident_ticks(fmu):
+    """xs_k = exp(-k/10) at the ticks of c. a = subSample(xs, 3) ticks with every third tick
+    of c and takes that tick's new value; b = superSample(xs, 2) ticks every 0.05 s and
+    reads the latest xs (new at the coincident ticks); d = shiftSample(xs, 1, 2) ticks at
+    0.05 + k/10 with the xs of 0.05 s earlier (0 before its first tick); e counts
+    interval(xs) = 0.1 per tick of c. Reference: these closed forms."""
+    res = simulate_fmu(
+        str(fmu("ClockTransfers")), stop_time=1.0, output_interval=0.025,
+        relative_tolerance=1e-10, output=["xs", "a", "b", "d", "e"],
+    )
+    t = res["time"]
+    k = np.floor(t * 10 + 1e-9)  # ticks of c so far, minus one
+    xs = np.exp(-k / 10)
+    assert np.max(np.abs(res["xs"] - xs)) < 1e-8
+    assert np.max(np.abs(res["a"] - np.exp(-3 * np.floor(t / 0.3 + 1e-9) / 10))) < 1e-8
+    assert np.max(np.abs(res["b"] - xs)) < 1e-8
+    shifted = np.floor((t - 0.05) * 10 + 1e-9)  # ticks of d so far, minus one
+    d = np.where(t >= 0.05 - 1e-9, np.exp(-shifted / 10), 0.0)
+    assert np.max(np.abs(res["d"] - d)) < 1e-8
+    assert np.max(np.abs(res["e"] - 0.1 * (k + 1))) < 1e-9

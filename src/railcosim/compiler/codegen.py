@@ -498,8 +498,10 @@ def _event_function(fm: FlatModel, x, u, p, pc, t, sw, w_expr) -> ca.Function:
     values use the variables at the event time (the pre values: ``w`` is consistent with
     ``x`` before the reinit). A left-limit value (``sample(u, clock)``) uses the relations
     before the event: ``w`` is replaced by its solution ``w_expr`` (of x, u, p, pc, t, sw)
-    with ``sw_pre``; a model whose algebraics are solved by Newton has no such expression,
-    so a left-limit value that reads algebraics there is refused when relations exist."""
+    with ``sw_pre`` (switches read directly were replaced by their pre values in the front
+    end, which keeps the clock ticks of clock transfers as they are); a model whose
+    algebraics are solved by Newton has no such expression, so a left-limit value that
+    reads algebraics there is refused when relations exist."""
     pre = list(getattr(fm, "switch_pre", []) or [])
     sw_pre = _vec(
         [
@@ -520,7 +522,7 @@ def _event_function(fm: FlatModel, x, u, p, pc, t, sw, w_expr) -> ca.Function:
                         "in a model with nonlinear blocks (its left limit at the tick) is not "
                         f"supported by the embedded compiler (model '{fm.name}')")
                 value = ca.substitute(value, w, ca.substitute(w_expr, sw, sw_pre))
-            r = dataclasses.replace(r, value=ca.substitute(value, sw, sw_pre))
+                r = dataclasses.replace(r, value=value)
         now = ca.SX(r.condition)
         before = ca.substitute(now, sw, sw_pre) if sw.numel() else now
         fire = ca.logic_and(now, ca.logic_not(before))

@@ -709,6 +709,8 @@ class Converter:
             return self._comprehension(i, body, ctx)
         if kind == "range":
             return self._range(i, body, ctx)
+        if kind == "clock_transfer":
+            return self._clock_transfer(i, body)
         if kind == "record":
             vt = self.vtypes[body["value_type"]]
             names = [f["name"] for f in vt.get("record_fields", [])]
@@ -766,6 +768,10 @@ class Converter:
                     f"edge/change/pre of '{name}' in a when-condition ('{name}' depends on "
                     f"{', '.join(sorted(other))} other than through relations)", i)
             return self._pre_of(value) if ck == "pre_discrete_value" else value
+        if ck == "clock_interval" and isinstance(cv, int) and 0 <= cv < len(self.st["clocks"]):
+            per = self._clock_lattice(cv)
+            if per is not None:
+                return per[0]  # interval(): the period of a periodic clock [s]
         if ck == "previous" and self.new_values is not None and self.in_partition:
             # previous(v) at a clock tick: v's held value from the tick before
             return self.sym[self.st["previous_values"][cv]["variable"]]
@@ -1019,30 +1025,49 @@ class Converter:
         )
         return sw_sym
 
+    def _clock_rational(self, c: int) -> tuple[int, int, int, int] | None:
+        """(period num, den, phase num, den) of clock ``c`` if it is periodic with an
+        absolute anchor (rumoca resolves subSample/superSample/shiftSample of such clocks
+        to these)."""
+        kind = self.st["clocks"][c].get("kind", {})
+        per = kind.get("periodic") if isinstance(kind, dict) else None
+        if not per or per.get("anchor") != "absolute" or "lattice" not in per:
+            return None
+        lat = per["lattice"]
+        return (int(lat["period"]["num"]), int(lat["period"]["den"]),
+                int(lat["phase"]["num"]), int(lat["phase"]["den"]))
+
+    def _clock_lattice(self, c: int) -> tuple[float, float] | None:
+        """(period, phase) [s] of clock ``c`` (see _clock_rational)."""
+        r = self._clock_rational(c)
+        return None if r is None else (r[0] / r[1], r[2] / r[3])
+
     def _clock_switch(self, c: int) -> Any:
         """sample(start, interval) and periodic clocks: a held tick counter ``k`` (start
         value 0), the event switch of ``time >= start + k*interval`` and the update
         ``k := k + 1`` at each tick (tick times without accumulated rounding)."""
         if c in self.clock_switch:
             return self.clock_switch[c]
-        clock = self.st["clocks"][c]
-        kind = clock.get("kind", {})
-        per = kind.get("periodic") if isinstance(kind, dict) else None
-        if not per or per.get("anchor") != "absolute" or "lattice" not in per:
-            raise self.refuse(f"clock {json.dumps(kind)[:60]} (only sample(start, interval))",
-                              self.name)
-        lat = per["lattice"]
-        period = lat["period"]["num"] / lat["period"]["den"]
-        phase = lat["phase"]["num"] / lat["phase"]["den"]
+        lattice = self._clock_lattice(c)
+        if lattice is None:
+            kind = self.st["clocks"][c].get("kind", {})
+            raise self.refuse(f"clock {json.dumps(kind)[:60]} (only periodic clocks)",
+                              self.line((self.st["clocks"][c].get("provenance") or {})
+                                        .get("span")))
+        period, phase = lattice
         name = f"_sample{c + 1}_count"
         count = ca.SX.sym(name)
         sc = Scalar(name, "state", sym=count, start=0.0, fixed=True, protected=True,
                     description=f"ticks of sample({phase:g}, {period:g}) so far")
         d = ca.SX.sym(f"der({name})")
         self.extra_states.append((sc, d))
-        sw = self._new_switch(f"sample({phase:g}, {period:g})",
-                              self.time - (phase + count * period), "greater_equal",
-                              initial_edge=True)
+        # t_k = (phase + k*period) as one rounded division of exact integers, so that the
+        # ticks of clocks with equal rational tick times are equal to the bit (subSample:
+        # 3*(1/10) != 1*(3/10) in floating point)
+        pn, pd, fn, fd = self._clock_rational(c)  # type: ignore[misc]
+        tick_time = (fn * pd + count * (pn * fd)) / (fd * pd)
+        sw = self._new_switch(f"sample({phase:g}, {period:g})", self.time - tick_time,
+                              "greater_equal", initial_edge=True)
         self.extra_reinits.append((name, sw, count + 1))
         self.clock_switch[c] = sw
         return sw
@@ -1897,8 +1922,7 @@ class Converter:
             clock, r, new = self._partition_equation(node, where, target=vi)
             text = f"{self.variables[vi]['name']} = {self._text(node)}  [{where}]"
             partitions.setdefault(clock, []).append((r, new, where, text))
-        for clock, eqs in partitions.items():
-            out.extend(self._partition_updates(clock, eqs, index))
+        out.extend(self._clock_partitions(partitions, index))
         for owner in self.st["discrete_value_owners"]:
             if len(owner.get("targets", [])) == 1 and (
                     owner["targets"][0] in self.always
@@ -1938,6 +1962,7 @@ class Converter:
                     self.new_values[target] = ca.SX.sym(
                         f"new({self.variables[target]['name']})")
                 r = self.new_values[target] - ca.SX(r)
+            r = self._pre_of(r)  # the left limit at the tick (relations before the event)
             new = {vi: sym for vi, sym in self.new_values.items()
                    if ca.depends_on(ca.SX(r), sym)}
         finally:
@@ -1957,8 +1982,86 @@ class Converter:
                 raise self.refuse(f"a clocked array '{self.variables[vi]['name']}'", where)
         return clocks.pop(), ca.SX(r), new
 
+    def _clock_transfer(self, i: int, body: dict) -> Any:
+        """subSample/superSample/shiftSample(u, ...) in a clocked equation: a placeholder for
+        u's value, resolved once u's partition is solved (see _clock_partitions)."""
+        kind = body.get("kind")
+        k = next(iter(kind)) if isinstance(kind, dict) else str(kind)
+        what = {"sub_sample": "subSample", "super_sample": "superSample",
+                "shift_sample": "shiftSample", "back_sample": "backSample"}.get(k, k)
+        if not self.in_partition:
+            return self._refuse_node(f"{what}() outside a clocked equation", i)
+        if k not in ("sub_sample", "super_sample", "shift_sample"):
+            # backSample: before u's first tick the value is y's start value, not u's
+            return self._refuse_node(f"{what}()", i)
+        transfers = self.__dict__.setdefault("_transfers", {})
+        if i not in transfers:
+            transfers[i] = (ca.SX.sym(f"_transfer{len(transfers) + 1}"), body["source"],
+                            int(body["source_clock"]), what)
+        return transfers[i][0]
+
+    def _clock_partitions(self, partitions: dict[int, list[tuple[Any, dict[int, Any], str, str]]],
+                          index: dict[str, int]) -> list[Reinit]:
+        """Solve the clock partitions, each after those it reads through subSample,
+        superSample or shiftSample. Such a value is the source variable's new value when
+        the source clock ticks at the same instant (subSample: always; superSample: at
+        every factor-th tick) and its held value otherwise."""
+        transfers: dict[int, tuple[Any, int, int, str]] = self.__dict__.get("_transfers", {})
+        solved: dict[int, dict[int, Any]] = {}
+        out: list[Reinit] = []
+        remaining = dict(partitions)
+        while remaining:
+            for clock, eqs in remaining.items():
+                used = [t for t in transfers.values()
+                        if any(ca.depends_on(r, t[0]) for r, _, _, _ in eqs)]
+                if any(src == clock for _, _, src, _ in used):
+                    raise self.refuse("a clock transfer (subSample, superSample, shiftSample) "
+                                      "within one clock partition", eqs[0][2])
+                if all(src in solved for _, _, src, _ in used):
+                    break
+            else:
+                raise self.refuse("clock partitions that read each other through subSample, "
+                                  "superSample or shiftSample (a cycle)",
+                                  next(iter(remaining.values()))[0][2])
+            del remaining[clock]
+            if used:
+                syms = [t[0] for t in used]
+                vals = [self._transfer_value(node, src, solved[src], what)
+                        for _, node, src, what in used]
+                eqs = [(ca.substitute(r, ca.vertcat(*syms), ca.vertcat(*vals)), new, w, t)
+                       for r, new, w, t in eqs]
+            reinits, solution = self._partition_updates(clock, eqs, index)
+            solved[clock] = solution
+            out.extend(reinits)
+        return out
+
+    def _transfer_value(self, node: int, src: int, solution: dict[int, Any], what: str) -> Any:
+        """The value that a clock transfer reads from partition ``src``: new if ``src``
+        ticks at this event, else held."""
+        self.new_values = self.__dict__.setdefault("_tick_values", {})
+        self.in_partition = True
+        try:
+            expr = ca.SX(self._update_value(node))
+        finally:
+            self.new_values = None
+            self.in_partition = False
+        news = {vi: sym for vi, sym in self.__dict__["_tick_values"].items()
+                if ca.depends_on(expr, sym)}
+        foreign = [self.variables[vi]["name"] for vi in news if vi not in solution]
+        if foreign:
+            raise self.refuse(f"{what}() of variables of another clock ({', '.join(foreign)})",
+                              self.where_node(node))
+        if not news:
+            return expr
+        syms = ca.vertcat(*news.values())
+        new_value = ca.substitute(expr, syms, ca.vertcat(*[solution[vi] for vi in news]))
+        held = ca.substitute(expr, syms, ca.vertcat(*[ca.SX(self.sym[vi]) for vi in news]))
+        tick = ca.SX(self._clock_switch(src))
+        fires = ca.logic_and(tick, ca.logic_not(ca.SX(self._pre_of(tick))))
+        return ca.if_else(fires, new_value, held)
+
     def _partition_updates(self, clock: int, eqs: list[tuple[Any, dict[int, Any], str, str]],
-                           index: dict[str, int]) -> list[Reinit]:
+                           index: dict[str, int]) -> tuple[list[Reinit], dict[int, Any]]:
         """The equations of one clock partition, solved at each tick: every equation must
         determine one clocked variable explicitly (sorted; an algebraic loop between clocked
         variables is refused). The values after the tick are updates of the held states at
@@ -2006,7 +2109,7 @@ class Converter:
             Reinit(index[self.sym[vi].name()], ca.SX(tick), value,
                    f"at each tick of clock {clock + 1}: {texts[vi]}", left_limit=True)
             for vi, value in solved.items()
-        ]
+        ], solved
 
     def _pre_of(self, expr: Any) -> Any:
         """``expr`` (of relation switches) with every switch replaced by its pre value."""

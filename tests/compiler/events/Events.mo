@@ -204,4 +204,20 @@ package Events "when/reinit with state events located by the runtime"
     y = previous(y) + 0.25*us;
     yh = hold(y);
   end ClockedSum;
+  model ClockTransfers "subSample, superSample, shiftSample and interval() of a 0.1 s clock"
+    Real x(start = 1, fixed = true) "x = exp(-t)";
+    Clock c = Clock(1, 10) "periodic clock, 0.1 s";
+    Real xs "sample(x, c)";
+    Real a "subSample(xs, 3): ticks every 0.3 s";
+    Real b "superSample(xs, 2): ticks every 0.05 s";
+    Real d "shiftSample(xs, 1, 2): ticks at 0.05 + k 0.1 s";
+    Real e(start = 0) "previous(e) + interval(xs)";
+  equation
+    der(x) = -x;
+    xs = sample(x, c);
+    a = subSample(xs, 3);
+    b = superSample(xs, 2);
+    d = shiftSample(xs, 1, 2);
+    e = previous(e) + interval(xs);
+  end ClockTransfers;
 end Events;
