@@ -315,3 +315,18 @@ def test_clock_transfers_read_new_values_at_coincident_ticks(fmu):
     d = np.where(t >= 0.05 - 1e-9, np.exp(-shifted / 10), 0.0)
     assert np.max(np.abs(res["d"] - d)) < 1e-8
     assert np.max(np.abs(res["e"] - 0.1 * (k + 1))) < 1e-9
+
+
+def test_a_boolean_defined_by_sample_triggers_when_at_each_tick(fmu):
+    """trig = sample(0.1, 0.25) is true at the ticks only: n counts them, last holds the
+    time of the last one, and trig reads false between ticks (at the output points)."""
+    res = simulate_fmu(
+        str(fmu("SampleTrigger")), stop_time=1.0, output_interval=0.02,
+        relative_tolerance=1e-10, output=["trig", "n", "last"],
+    )
+    t = res["time"]
+    ticks = np.where(t >= 0.1 - 1e-9, np.floor((t - 0.1) / 0.25 + 1e-9) + 1, 0)
+    assert np.array_equal(res["n"], ticks)
+    last = np.where(ticks > 0, 0.1 + 0.25 * (ticks - 1), -1.0)
+    assert np.max(np.abs(res["last"] - last)) < 1e-12
+    assert not np.any(res["trig"])

@@ -768,6 +768,12 @@ class Converter:
                     f"edge/change/pre of '{name}' in a when-condition ('{name}' depends on "
                     f"{', '.join(sorted(other))} other than through relations)", i)
             return self._pre_of(value) if ck == "pre_discrete_value" else value
+        if ck == "condition" and isinstance(cv, int) and self.in_equations:
+            node = self.st["conditions"][cv]["node"]
+            if isinstance(node, dict) and next(iter(node)) in ("clock", "relation"):
+                # b = sample(t0, T) or b = x > 0 as a value: the event switch (true at the
+                # tick's event only: the tick counter moves on at that event)
+                return self._event_cond(cv)
         if ck == "clock_interval" and isinstance(cv, int) and 0 <= cv < len(self.st["clocks"]):
             per = self._clock_lattice(cv)
             if per is not None:

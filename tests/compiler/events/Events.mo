@@ -220,4 +220,14 @@ package Events "when/reinit with state events located by the runtime"
     d = shiftSample(xs, 1, 2);
     e = previous(e) + interval(xs);
   end ClockTransfers;
+  model SampleTrigger "a Boolean defined by sample() (MSL DiscreteBlock) triggering a when"
+    Boolean trig = sample(0.1, 0.25) "true at the ticks 0.1 + 0.25 k only";
+    Integer n(start = 0, fixed = true) "ticks so far";
+    discrete Real last(start = -1, fixed = true) "time of the last tick";
+  equation
+    when trig then
+      n = pre(n) + 1;
+      last = time;
+    end when;
+  end SampleTrigger;
 end Events;
