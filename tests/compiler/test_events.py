@@ -330,3 +330,82 @@ def test_a_boolean_defined_by_sample_triggers_when_at_each_tick(fmu):
     last = np.where(ticks > 0, 0.1 + 0.25 * (ticks - 1), -1.0)
     assert np.max(np.abs(res["last"] - last)) < 1e-12
     assert not np.any(res["trig"])
+
+
+def test_when_clock_equations_use_the_same_ticks_values(fmu):
+    """`when c then y = 2*xs; big = xs > 0.5; end when` belongs to c's partition: at each
+    tick t_k = k/4 it reads the xs of that tick (not the one before, as a when-equation
+    on an event would), y_k = 2 exp(-t_k) and big_k = exp(-t_k) > 0.5."""
+    res = simulate_fmu(
+        str(fmu("ClockedWhen")), stop_time=1.2, output_interval=0.05,
+        relative_tolerance=1e-10, output=["y", "big"],
+    )
+    tk = np.floor(res["time"] / 0.25 + 1e-9) * 0.25
+    assert np.max(np.abs(res["y"] - 2 * np.exp(-tk))) < 1e-8
+    assert np.array_equal(res["big"].astype(bool), np.exp(-tk) > 0.5)
+
+
+def test_a_boolean_defined_through_its_own_pre_keeps_its_hysteresis(fmu):
+    """on switches on where u = sin(3 t) rises through 0.8 and off where it falls through
+    0.2, and keeps its value in between (read as an algebraic equation it has two
+    solutions there, and the solver took on = u > 0.8: off at u = 0.8 already). y is the
+    time spent on, from the closed-form switching instants."""
+    res = simulate_fmu(
+        str(fmu("Hysteresis")), stop_time=5.0, output_interval=0.01, relative_tolerance=1e-10,
+        output=["on", "y"],
+    )
+    t = res["time"]
+    period = 2 * np.pi / 3
+    on_at = np.arcsin(0.8) / 3 + period * np.arange(3)
+    off_at = (np.pi - np.arcsin(0.2)) / 3 + period * np.arange(3)
+    on = np.zeros_like(t, dtype=bool)
+    y = np.zeros_like(t)
+    for a, b in zip(on_at, off_at, strict=True):
+        on |= (t > a) & (t < b)
+        y += np.clip(t - a, 0, b - a)
+    away = np.min(np.abs(t[:, None] - np.concatenate([on_at, off_at])[None, :]), axis=1) > 1e-6
+    assert np.array_equal(res["on"].astype(bool)[away], on[away])
+    assert np.max(np.abs(res["y"] - y)) < 1e-8
+
+
+def test_a_boolean_that_never_settles_is_an_error(fmu):
+    """b = not pre(b) has no consistent value at any event: initialization stops naming
+    the equation instead of choosing one."""
+    messages: list[str] = []
+
+    def logger(env, instance, status, category, message):
+        messages.append(message.decode())
+
+    with pytest.raises(Exception):  # noqa: B017 - FMPy raises its FMICallException
+        simulate_fmu(str(fmu("Toggle")), stop_time=1.0, logger=logger)
+    assert any("did not settle" in m and "b = " in m for m in messages), messages
+
+
+def test_one_when_clause_assigning_several_variables(fmu):
+    """a = pre(b), b = pre(a) + pre(b) at the ticks 0.05 + k/4 give the Fibonacci numbers
+    (a = F(k), b = F(k + 1) after k ticks); c = a + 10 reads the new a of the same clause."""
+    res = simulate_fmu(
+        str(fmu("WhenTargets")), stop_time=2.0, output_interval=0.1, relative_tolerance=1e-10,
+        output=["a", "b", "c"],
+    )
+    fib = [0, 1]
+    while len(fib) < 20:
+        fib.append(fib[-1] + fib[-2])
+    k = np.where(res["time"] >= 0.05, np.floor((res["time"] - 0.05) / 0.25 + 1e-9) + 1, 0)
+    k = k.astype(int)
+    assert np.array_equal(res["a"], np.array(fib)[k])
+    assert np.array_equal(res["b"], np.array(fib)[k + 1])
+    assert np.array_equal(res["c"], np.where(k > 0, np.array(fib)[k] + 10, 0))
+
+
+def test_when_clauses_firing_together_read_each_others_new_values(fmu):
+    """At t = 0.1 both clauses fire; the equations active at an event are solved together,
+    so b = a + 10 = 11 (the new a), not 10 (a before the event: what the update gave when
+    each clause read the values before the event)."""
+    res = simulate_fmu(
+        str(fmu("SimultaneousWhens")), stop_time=1.5, output_interval=0.05,
+        relative_tolerance=1e-10, output=["a", "b"],
+    )
+    t = res["time"]
+    assert np.array_equal(res["a"], np.where(t >= 0.1, np.floor(t - 0.1 + 1e-9) + 1, 0))
+    assert np.array_equal(res["b"], np.where(t >= 0.1, 11, 0))

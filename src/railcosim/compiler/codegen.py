@@ -447,7 +447,8 @@ def generate(fm: FlatModel) -> Generated:
     )
 
     # ---------------------------------------------------------------- initialization
-    f_init, free_states = _initialization(fm, sol, knowns, z_syms, zchain, f_ode, zg)
+    f_init, free_states = _initialization(fm, sol, knowns, z_syms, zchain, f_ode, zg,
+                                          lambda: _start_point(fm, params, pc_exprs))
 
     # ---------------------------------------------------------------- dependencies
     jac_sp = ca.jacobian_sparsity(ca.vertcat(out[0], out[1]), ca.vertcat(X, U)) if n_unk else None
@@ -525,7 +526,7 @@ def _event_function(fm: FlatModel, x, u, p, pc, t, sw, w_expr) -> ca.Function:
                 r = dataclasses.replace(r, value=value)
         now = ca.SX(r.condition)
         before = ca.substitute(now, sw, sw_pre) if sw.numel() else now
-        fire = ca.logic_and(now, ca.logic_not(before))
+        fire = now if r.level else ca.logic_and(now, ca.logic_not(before))
         x_new[r.state] = ca.if_else(fire, r.value, x_new[r.state])
         fired = fired + fire
     f = ca.Function(
@@ -632,7 +633,36 @@ def _check_free_parameters(fm: FlatModel, solved: set[int]) -> None:
             )
 
 
-def _initialization(fm, sol, knowns, z_syms, zchain, f_ode, zg):
+def _check_linear_initialization(fm, residual, states: list[int], start_point) -> None:
+    """Initial equations that are linear in the states they determine, with a matrix
+    known at the start point: a singular matrix (smallest singular value below 1e-12 of
+    the largest, e.g. x + y = 1 and 3x + 3y = 2) has no unique solution, and Newton would
+    diverge to huge values. Refused naming the equations and the states."""
+    xs = ca.vertcat(*[fm.states[k].sym for k in states])
+    J = ca.jacobian(residual, xs)
+    if ca.depends_on(J, xs):
+        return  # nonlinear: checked by the runtime's residual test
+    syms = ca.symvar(J)
+    point = start_point()
+    if any(s.element_hash() not in point for s in syms):
+        return  # depends on switches or unknowns without a start value
+    vals = [point[s.element_hash()] for s in syms]
+    M = np.array(ca.Function("init_matrix", syms, [J])(*vals) if syms else ca.DM(J),
+                 dtype=float)
+    if not np.all(np.isfinite(M)):
+        return
+    sv = np.linalg.svd(M, compute_uv=False)
+    if sv.size and not sv[-1] > 1e-12 * sv[0]:
+        texts = [fm.initial_text[i] if i < len(fm.initial_text) else f"initial equation {i + 1}"
+                 for i in range(residual.numel())]
+        raise StructuralError(
+            f"model '{fm.name}': the initial equations {texts} are singular for the states "
+            f"{[fm.states[k].name for k in states]} (linearly dependent: no unique "
+            f"solution; smallest singular value {sv[-1]:.3g} of {sv[0]:.3g})"
+        )
+
+
+def _initialization(fm, sol, knowns, z_syms, zchain, f_ode, zg, start_point=None):
     """rcs_init: solve the initial equations for the states they determine."""
     x, u, p, pc, t, sw = knowns
     nx = len(fm.states)
@@ -669,6 +699,8 @@ def _initialization(fm, sol, knowns, z_syms, zchain, f_ode, zg):
         )
     solved_states = [free[int(m)] for m in matching]
     _check_free_parameters(fm, set(solved_states))
+    if start_point is not None and solved_states and not z_syms:
+        _check_linear_initialization(fm, I_sub, solved_states, start_point)
     Zinit = ca.vertcat(*z_syms) if z_syms else ca.SX(0, 1)
     I_fn = ca.Function("init_residual", [x, u, p, pc, t, sw, Zinit], [I_sub])
     XU = ca.MX.sym("xu", len(solved_states))

@@ -89,6 +89,9 @@ class Reinit:
     #: the value is a left limit (sample(u, clock)): relations and the algebraics that
     #: depend on them take their values from before the event (codegen)
     left_limit: bool = False
+    #: fires whenever the condition holds at an event (not only when it becomes true):
+    #: a Boolean defined through its own pre(), updated until event iteration settles
+    level: bool = False
 
 
 @dataclass

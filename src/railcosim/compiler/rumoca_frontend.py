@@ -601,10 +601,22 @@ class Converter:
                     and br[0].get("activation") == "always" and len(br[0].get("values", [])) == 1
                     and owner.get("structure") is None):
                 self.always[owner["targets"][0]] = br[0]["values"][0]["value"]
+        # A Boolean/Integer defined through the pre() of such variables (the MSL
+        # Hysteresis: on = not pre(on) and u > 0.8 or pre(on) and u >= 0.2) is not an
+        # algebraic equation (read as one it has two solutions in the band): it is a
+        # held state, set to its value at every event until event iteration settles.
+        clocked = {own.get("variable") for own in self.st.get("clock_ownerships", [])}
+        self.pre_defined: dict[int, int] = {
+            vi: node for vi, node in self.always.items()
+            if vi not in clocked and self._reads_pre_of(node, self.always)
+        }
+        for vi in self.pre_defined:
+            del self.always[vi]
         # A clocked Boolean/Integer variable (y = sample(u, c), y = previous(y) + 1) is
         # listed like one defined always (sample(u) lowered to pre(u)); it is an equation
         # of its clock partition instead: solved at the ticks, held between them.
         self.clocked_values: dict[int, int] = {}  # variable -> value node
+        self.after_event: dict[int, Any] = {}  # clocked variable -> its value after an event
         for own in self.st.get("clock_ownerships", []):
             var = own.get("variable")
             if var in self.always:
@@ -1673,6 +1685,7 @@ class Converter:
             texts.append(f"{v['name']} = {self._text(node)}  [{self.where_var(v)}]")
         with self._no_function_asserts("a when-equation or reinit"):
             reinits = self._reinits(states) + self._discrete_updates(states)
+            reinits += self._pre_defined_updates(states)
         for sc, d in self.extra_states:
             states.append(sc)
             derivs.append(d)
@@ -1902,7 +1915,9 @@ class Converter:
         partitions: dict[int, list[tuple[Any, dict[int, Any], str, str]]] = {}
         for eq in self.st["discrete_real_equations"]:
             where = self.where_node(eq["residual"])
-            if eq.get("activation") == "always" and self.clock_of:
+            if (eq.get("activation") == "always" and self.clock_of) or \
+                    self._activation_clock(eq.get("activation")) is not None:
+                # an equation of a clock partition (also `when clock then v = ...`)
                 clock, r, new = self._partition_equation(eq["residual"], where)
                 partitions.setdefault(clock, []).append(
                     (r, new, where, self._eq_text(eq["residual"])))
@@ -1928,29 +1943,155 @@ class Converter:
             clock, r, new = self._partition_equation(node, where, target=vi)
             text = f"{self.variables[vi]['name']} = {self._text(node)}  [{where}]"
             partitions.setdefault(clock, []).append((r, new, where, text))
-        out.extend(self._clock_partitions(partitions, index))
+        owners = []
         for owner in self.st["discrete_value_owners"]:
             if len(owner.get("targets", [])) == 1 and (
                     owner["targets"][0] in self.always
-                    or owner["targets"][0] in self.clocked_values):
+                    or owner["targets"][0] in self.clocked_values
+                    or owner["targets"][0] in self.pre_defined):
                 continue
-            if owner.get("structure") is not None or len(owner["targets"]) != 1:
-                raise self.refuse("a when-equation assigning several discrete variables at once",
-                                  self.name)
-            var = self.variables[owner["targets"][0]]
-            if self.dims(var["value_type"]):
-                raise self.refuse(f"a discrete array '{var['name']}'", self.where_var(var))
+            br = owner.get("branches", [])
+            if (len(owner.get("targets", [])) == 1 and owner.get("structure") is None
+                    and len(br) == 1 and len(br[0].get("values", [])) == 1
+                    and self._activation_clock(br[0].get("activation")) is not None):
+                # `when clock then b = expr`: a Boolean/Integer equation of the partition
+                vi, node = owner["targets"][0], br[0]["values"][0]["value"]
+                where = self.where_node(node)
+                clock, r, new = self._partition_equation(node, where, target=vi)
+                text = f"{self.variables[vi]['name']} = {self._text(node)}  [{where}]"
+                partitions.setdefault(clock, []).append((r, new, where, text))
+                continue
+            owners.append(owner)
+        out.extend(self._clock_partitions(partitions, index))
+        out.extend(self._when_updates(owners, index))
+        return out
+
+    def _when_updates(self, owners: list[dict], index: dict[str, int]) -> list[Reinit]:
+        """when/elsewhen equations of discrete Integer/Boolean (and Real) variables.
+
+        A variable read without pre() in a when-value is its value after the event (the
+        equations active at an event are solved together: `when sample(..) then a =
+        pre(a) + 1` and `when time >= t0 then b = a + 10` at the same instant give b the
+        new a): its new value is the value of its clause that fires at this event (the
+        first branch that fires, for elsewhen), else the value before the event. These
+        are substituted in dependency order (a cycle is refused); pre(v) is always the
+        value before the event."""
+        news: dict[int, Any] = {}
+        clauses: list[tuple[int, Any, Any, str, int]] = []  # target, cond, value, text, node
+        for owner in owners:
+            targets = owner.get("targets", [])
+            where = self.line((owner.get("provenance") or {}).get("span"))
+            if owner.get("structure") is not None or not targets or any(
+                    len(b.get("values", [])) != len(targets) for b in owner["branches"]):
+                raise self.refuse("a when-equation assigning several discrete variables at once "
+                                  "(not one value per variable in every branch)", where)
             # when/elsewhen: the first branch has priority -> applied last
             for branch in reversed(owner["branches"]):
-                vals = branch.get("values", [])
-                if len(vals) != 1:
-                    raise self.refuse("a when-branch with several values", self.where_var(var))
-                node = vals[0]["value"]
-                cond = self._activation(branch.get("activation"), self.where_node(node))
-                value = self._update_value(node)
-                text = f"when ... then {var['name']} = {self._text(node)}"
-                out.append(Reinit(index[var["name"]], ca.SX(cond), ca.SX(value), text))
+                cond = ca.SX(self._activation(branch.get("activation"), where))
+                for vi, entry in zip(targets, branch["values"], strict=True):
+                    var = self.variables[vi]
+                    if self.dims(var["value_type"]):
+                        raise self.refuse(f"a discrete array '{var['name']}'",
+                                          self.where_var(var))
+                    self.new_values = news
+                    try:
+                        value = ca.SX(self._update_value(entry["value"]))
+                    finally:
+                        self.new_values = None
+                    text = f"when ... then {var['name']} = {self._text(entry['value'])}"
+                    clauses.append((vi, cond, value, text, entry["value"]))
+        # the value of each target after the event, in terms of the new values of others
+        after: dict[int, Any] = {}
+        for vi, cond, value, _, _ in clauses:  # lowest priority first
+            fire = ca.logic_and(cond, ca.logic_not(ca.SX(self._pre_of(cond))))
+            after[vi] = ca.if_else(fire, value, after.get(vi, ca.SX(self.sym[vi])))
+        # discrete variables no when-equation here assigns: their value after the event if
+        # a clock partition sets them, else the value before the event
+        rest = [vi for vi in news if vi not in after]
+        if rest:
+            rf, rt = (ca.vertcat(*[news[r] for r in rest]),
+                      ca.vertcat(*[self.after_event.get(r, ca.SX(self.sym[r])) for r in rest]))
+            after = {vi: ca.substitute(v, rf, rt) for vi, v in after.items()}
+            clauses = [(vi, c, ca.substitute(v, rf, rt), t, n) for vi, c, v, t, n in clauses]
+        resolved: dict[int, Any] = {}
+        pending = dict(after)
+        while pending:
+            ready = [vi for vi, v in pending.items()
+                     if not any(t in news and ca.depends_on(v, news[t]) for t in pending)]
+            if not ready:
+                names = ", ".join(sorted(self.variables[vi]["name"] for vi in pending))
+                node = next(c[4] for c in clauses if c[0] in pending)
+                raise self.refuse(f"when-equations of {names} reading each other's new values "
+                                  "(a cycle; use pre())", self.where_node(node))
+            for vi in ready:
+                resolved[vi] = pending.pop(vi)
+            for vi in pending:
+                for t in ready:
+                    if t in news:
+                        pending[vi] = ca.substitute(pending[vi], news[t], resolved[t])
+        subs_from = [news[t] for t in resolved if t in news]
+        subs_to = [resolved[t] for t in resolved if t in news]
+        out = []
+        for vi, cond, value, text, _ in clauses:
+            if subs_from:
+                value = ca.substitute(value, ca.vertcat(*subs_from), ca.vertcat(*subs_to))
+            out.append(Reinit(index[self.variables[vi]["name"]], cond, value, text))
         return out
+
+    def _reads_pre_of(self, root: int, variables: dict[int, int]) -> bool:
+        """Does the expression ``root`` read pre(v) of one of ``variables``?"""
+        stack, seen = [root], set()
+        while stack:
+            i = stack.pop()
+            if i in seen:
+                continue
+            seen.add(i)
+            (kind, body), = self.nodes[i].items()
+            if kind == "coordinate" and isinstance(body, dict):
+                (ck, cv), = body.items()
+                if ck == "pre_discrete_value" and cv in variables:
+                    return True
+                continue
+            if isinstance(body, dict):
+                stack.extend(v for k, v in body.items()
+                             if k in ("lhs", "rhs", "operand", "base") and isinstance(v, int))
+            stack.extend(self.node_ops[i])
+            for sub in self.node_subs[i]:
+                k = sub.get("kind")
+                if isinstance(k, dict):
+                    stack.extend(v for v in k.values() if isinstance(v, int))
+        return False
+
+    def _pre_defined_updates(self, states: list[Scalar]) -> list[Reinit]:
+        """Held Booleans/Integers defined through pre() (see __init__): at each event the
+        value from the held values and the relations after the event, applied while it
+        differs from the held value (a level-triggered update; event iteration repeats
+        until none differs, or stops with an error naming the clause)."""
+        index = {s.name: k for k, s in enumerate(states)}
+        out = []
+        for vi, node in self.pre_defined.items():
+            var = self.variables[vi]
+            if self.dims(var["value_type"]):
+                raise self.refuse(f"a discrete array '{var['name']}' defined through pre()",
+                                  self.where_var(var))
+            value = ca.SX(self.ev(node))
+            held = ca.SX(self.sym[vi])
+            out.append(Reinit(index[var["name"]], ca.ne(value, held), value,
+                              f"{var['name']} = {self._text(node)}  [{self.where_var(var)}]",
+                              level=True))
+        return out
+
+    def _activation_clock(self, act: Any) -> int | None:
+        """The clock of a `when clock then ...` activation (no other guard), else None."""
+        if not (isinstance(act, dict) and "when" in act):
+            return None
+        body = act["when"]
+        if body.get("guard") is not None and body["guard"] != body["trigger"]:
+            return None
+        node = self.st["conditions"][body["trigger"]]["node"]
+        if isinstance(node, dict) and "clock" in node and isinstance(node["clock"], int):
+            return node["clock"]
+        return None
 
     def _partition_equation(self, node: int, where: str, target: int | None = None
                             ) -> tuple[int, Any, dict[int, Any]]:
@@ -2039,6 +2180,11 @@ class Converter:
             reinits, solution = self._partition_updates(clock, eqs, index)
             solved[clock] = solution
             out.extend(reinits)
+            # the value after an event, for when-equations that read a clocked variable
+            tick = ca.SX(self._clock_switch(clock))
+            fires = ca.logic_and(tick, ca.logic_not(ca.SX(self._pre_of(tick))))
+            for vi, value in solution.items():
+                self.after_event[vi] = ca.if_else(fires, value, ca.SX(self.sym[vi]))
         return out
 
     def _transfer_value(self, node: int, src: int, solution: dict[int, Any], what: str) -> Any:
@@ -2148,6 +2294,12 @@ class Converter:
         state_like = {x.name for x in self.switches} | {p.name() for p in self.sw_pre.values()}
         bad = [x.name() for x in ca.symvar(ca.SX(val))
                if x.name() in self.varying and x.name() not in state_like]
+        latched = sorted(n for n in bad
+                         if n in {self.variables[vi]["name"] for vi in self.pre_defined})
+        if latched:
+            raise self.refuse(
+                f"a when-condition on '{latched[0]}', which is defined through its own pre() "
+                "(a Boolean/Integer state machine)", where)
         if bad:
             raise self.refuse(
                 f"a when-condition on {', '.join(sorted(bad))} (only relations, and Boolean "

@@ -230,4 +230,55 @@ package Events "when/reinit with state events located by the runtime"
       last = time;
     end when;
   end SampleTrigger;
+  model ClockedWhen "when c then ...: equations of c's partition (the same tick's values)"
+    Real x(start = 1, fixed = true) "x = exp(-t)";
+    Clock c = Clock(1, 4) "periodic clock, 0.25 s";
+    Real xs "sample(x, c)";
+    Real y(start = 0) "2 xs of the same tick";
+    Boolean big(start = true) "xs > 0.5 at the same tick";
+  equation
+    der(x) = -x;
+    xs = sample(x, c);
+    when c then
+      y = 2*xs;
+      big = xs > 0.5;
+    end when;
+  end ClockedWhen;
+  model Hysteresis "a Boolean defined through its own pre() (the MSL Logical.Hysteresis form)"
+    Real u = sin(3*time) "input";
+    Boolean on(start = false, fixed = true) "on above 0.8, off below 0.2, else unchanged";
+    Real y(start = 0, fixed = true) "time spent on";
+  equation
+    on = not pre(on) and u > 0.8 or pre(on) and u >= 0.2;
+    der(y) = if on then 1 else 0;
+  end Hysteresis;
+  model Toggle "b = not pre(b): never settles (an error, not a wrong value)"
+    Boolean b(start = false, fixed = true);
+    Real x(start = 0, fixed = true);
+  equation
+    b = not pre(b);
+    der(x) = if b then 1 else 0;
+  end Toggle;
+  model WhenTargets "one when-clause assigning several variables, from pre() and new values"
+    Integer a(start = 0, fixed = true) "Fibonacci F(k) after k ticks";
+    Integer b(start = 1, fixed = true) "F(k + 1)";
+    Integer c(start = 0, fixed = true) "a + 10: the new a of the same clause";
+  equation
+    when sample(0.05, 0.25) then
+      a = pre(b);
+      b = pre(a) + pre(b);
+      c = a + 10;
+    end when;
+  end WhenTargets;
+  model SimultaneousWhens "two when-clauses firing at the same instant: b reads the new a"
+    Integer a(start = 0, fixed = true) "ticks of sample(0.1, 1)";
+    Integer b(start = 0, fixed = true) "a + 10 at t = 0.1 (once)";
+  equation
+    when sample(0.1, 1) then
+      a = pre(a) + 1;
+    end when;
+    when time >= 0.1 then
+      b = a + 10;
+    end when;
+  end SimultaneousWhens;
 end Events;

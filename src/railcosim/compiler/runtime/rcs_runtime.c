@@ -519,7 +519,7 @@ static fmi2Status rcs_initialize(rcs_inst_t* I)
     rcs_dyn_t* d = &I->d;
     double* v = d->v;
     double t = d->time;
-    double init_res = 0.0, xmax = 0.0, tol;
+    double init_res = 0.0, xmax = 0.0, xstart = 0.0, tol;
     int i, rc;
 
     /* solver settings */
@@ -577,6 +577,8 @@ static fmi2Status rcs_initialize(rcs_inst_t* I)
         return fmi2Error;
 
     /* initial equations */
+    for (i = 0; i < RCS_NX; i++)
+        if (fabs(v[RCS_OFF_X + i]) > xstart) xstart = fabs(v[RCS_OFF_X + i]);
     {
         double tt = t;
         memcpy(I->xs, v + RCS_OFF_X, sizeof(double) * RCS_NX1);
@@ -603,8 +605,14 @@ static fmi2Status rcs_initialize(rcs_inst_t* I)
         }
         if (fabs(I->xn[i]) > xmax) xmax = fabs(I->xn[i]);
     }
+    /* the tolerance grows with the size of the solution (rounding of its terms), but a
+     * solution more than 1e3 times the start values' size does not widen it further: a
+     * Newton iteration that diverged on a singular system (x + y = 1, 3x + 3y = 2 ends
+     * near 1e16 with residuals 1 and 2) must not pass as converged */
+    if (xmax > 1e3 * (1.0 + xstart)) xmax = 1e3 * (1.0 + xstart);
     if (!(init_res <= RCS_INIT_TOL * (1.0 + xmax))) {
-        RCS_ERR(I, "initialization failed: residual of the initial equations %g > %g at t=%.17g",
+        RCS_ERR(I, "initialization failed: residual of the initial equations %g > %g at t=%.17g "
+                   "(inconsistent or singular initial equations?)",
                 init_res, RCS_INIT_TOL * (1.0 + xmax), t);
         return fmi2Error;
     }
@@ -615,14 +623,12 @@ static fmi2Status rcs_initialize(rcs_inst_t* I)
         return fmi2Error;
 #if RCS_NEV > 0
     /* the initial tick of sample(): relations flagged in rcs_zc_init_edge count as false
-     * before initialization, so their clauses fire now; all others as they are */
+     * before initialization, so their clauses fire now; all others as they are.  The
+     * level-triggered updates (Booleans defined through their own pre()) settle here. */
     {
-        int k, any = 0;
-        for (k = 0; k < RCS_NZ; k++) {
-            I->swp[k] = rcs_zc_init_edge[k] ? 0.0 : d->sw[k];
-            any |= rcs_zc_init_edge[k];
-        }
-        if (any && rcs_event_iteration(I, t) != fmi2OK) return fmi2Error;
+        int k;
+        for (k = 0; k < RCS_NZ; k++) I->swp[k] = rcs_zc_init_edge[k] ? 0.0 : d->sw[k];
+        if (rcs_event_iteration(I, t) != fmi2OK) return fmi2Error;
     }
 #endif
 
