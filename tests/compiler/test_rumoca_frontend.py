@@ -265,20 +265,17 @@ def test_overdetermined_initialization_is_an_error(tmp_path, model, line):
     assert f"Scoping.{model}" in msg and line in msg and "cannot be solved" in msg
 
 
-def test_numerically_inconsistent_initialization_fails_at_initialization(rumoca_fmu):
-    """Structurally regular but without a solution: the FMU refuses to initialize."""
-    from fmpy import extract
-
-    from .test_fmi_runtime import logging_slave
-
-    r = rumoca_fmu("Scoping.InconsistentInitial", SCOPING)
-    md = read_model_description(str(r.fmu))
-    # not simulate_fmu(logger=...): fmpy's logger proxy would keep a dangling pointer
-    slave, messages = logging_slave(extract(str(r.fmu)), md, "inconsistent")
-    with pytest.raises(FMICallException, match="fmi2ExitInitializationMode"):
-        slave.init()
-    assert any("initialization failed" in m for m in messages), messages
-    slave.fmu.freeInstance()
+def test_numerically_inconsistent_initialization_is_refused_at_build_time(tmp_path):
+    """x1 + x2 = 1 and 2 x1 + 2 x2 = 3: structurally regular, but the matrix of these
+    linear initial equations is singular (no solution): refused naming the equations and
+    the states (it used to fail only at initialization, and a variant with other numbers
+    passed: Newton went to 1e16 and the residual test scaled with it)."""
+    with pytest.raises(StructuralError) as err:
+        build_fmu("Scoping.InconsistentInitial", [SCOPING], tmp_path, frontend="rumoca",
+                  use_cache=False)
+    msg = str(err.value)
+    assert "Scoping.InconsistentInitial" in msg and "singular" in msg
+    assert "x1" in msg and "x2" in msg and "Scoping.mo:" in msg
 
 
 def test_parameter_without_value_is_an_error_naming_it(tmp_path):
@@ -378,3 +375,21 @@ def test_experiment_is_the_class_own_annotation_not_a_nested_or_quoted_one(tmp_p
         "StopTime": 7.0,
         "Interval": 0.5,
     }
+
+
+def test_a_diverged_initialization_is_not_accepted(rumoca_fmu):
+    """With a tunable coefficient the singularity is not known at build time: Newton on
+    the singular system ends near 1e16 with residuals 1 and 2, which passed when the
+    residual tolerance (1e-8 (1 + max|x|)) grew with the run-away solution; now it stops
+    growing at 1e3 times the start values' size, and the FMU refuses to initialize."""
+    from fmpy import extract
+
+    from .test_fmi_runtime import logging_slave
+
+    r = rumoca_fmu("Scoping.TunableInconsistentInitial", SCOPING)
+    md = read_model_description(str(r.fmu))
+    slave, messages = logging_slave(extract(str(r.fmu)), md, "diverged")
+    with pytest.raises(FMICallException, match="fmi2ExitInitializationMode"):
+        slave.init()
+    assert any("initialization failed" in m for m in messages), messages
+    slave.fmu.freeInstance()

@@ -635,17 +635,21 @@ def _check_free_parameters(fm: FlatModel, solved: set[int]) -> None:
 
 def _check_linear_initialization(fm, residual, states: list[int], start_point) -> None:
     """Initial equations that are linear in the states they determine, with a matrix
-    known at the start point: a singular matrix (smallest singular value below 1e-12 of
-    the largest, e.g. x + y = 1 and 3x + 3y = 2) has no unique solution, and Newton would
-    diverge to huge values. Refused naming the equations and the states."""
+    known at build time (constant, or of parameters fixed at build time): a singular
+    matrix (smallest singular value below 1e-12 of the largest, e.g. x + y = 1 and
+    3x + 3y = 2) has no unique solution, and Newton would diverge to huge values.
+    Refused naming the equations and the states."""
     xs = ca.vertcat(*[fm.states[k].sym for k in states])
     J = ca.jacobian(residual, xs)
     if ca.depends_on(J, xs):
         return  # nonlinear: checked by the runtime's residual test
     syms = ca.symvar(J)
+    fixed = {s.name for s in fm.parameters if s.structural}
+    if any(s.name() not in fixed for s in syms):
+        return  # a tunable parameter, an input, ...: singular or not is known at run time
     point = start_point()
     if any(s.element_hash() not in point for s in syms):
-        return  # depends on switches or unknowns without a start value
+        return
     vals = [point[s.element_hash()] for s in syms]
     M = np.array(ca.Function("init_matrix", syms, [J])(*vals) if syms else ca.DM(J),
                  dtype=float)

@@ -383,7 +383,8 @@ def validate(dae: dict, model_name: str) -> None:
                     span = prov[i].get("span") if i < len(prov) and prov[i] else None
                     place = _place(dae, span) or f"model '{model_name}'"
                     raise UnsupportedModelicaError(
-                        f"{place}: {fn}() on time-varying arguments is not supported by the "
+                        f"{place}: {fn}() of arguments that are not literal constants is not "
+                        "supported by the "
                         f"embedded compiler (model '{model_name}'; rumoca {RUMOCA_VERSION} exports "
                         "it with dangling references); write it with floor() instead"
                     )
@@ -437,6 +438,9 @@ class _Undefined(Exception):
 @dataclass
 class _Ctx:
     binders: dict[tuple[int, int], int] = field(default_factory=dict)
+    #: relations are event switches here (a for-equation), not plain comparisons (a
+    #: function body, a value evaluated at an event)
+    events: bool = False
     function: int | None = None
     fparams: list[Any] = field(default_factory=list)
     fvalues: list[Any] = field(default_factory=list)
@@ -601,6 +605,18 @@ class Converter:
                     and br[0].get("activation") == "always" and len(br[0].get("values", [])) == 1
                     and owner.get("structure") is None):
                 self.always[owner["targets"][0]] = br[0]["values"][0]["value"]
+        # Integer/Boolean arrays defined elementwise by a for-equation outside when
+        # (`for i in 1:n loop moving[i] = ...; end for`): algebraic, element by element
+        self.always_array: dict[int, tuple[int, int]] = {}  # variable -> (value, domain)
+        for owner in self.st["discrete_value_owners"]:
+            br = owner.get("branches", [])
+            struct = owner.get("structure")
+            if (len(owner.get("targets", [])) == 1 and len(br) == 1 and struct is not None
+                    and br[0].get("activation") == "always" and len(br[0].get("values", [])) == 1
+                    and struct.get("scalar_view") == "RowMajorProjection"
+                    and isinstance(struct.get("domain"), int)):
+                self.always_array[owner["targets"][0]] = (br[0]["values"][0]["value"],
+                                                          struct["domain"])
         # A Boolean/Integer defined through the pre() of such variables (the MSL
         # Hysteresis: on = not pre(on) and u > 0.8 or pre(on) and u >= 0.2) is not an
         # algebraic equation (read as one it has two solutions in the band): it is a
@@ -701,9 +717,9 @@ class Converter:
                 return self._not(x)
             return self._refuse_node(f"unary operator '{op}'", i)
         if kind == "binary":
-            if ctx is None and self.in_equations and (
+            if (ctx is None or ctx.events) and self.in_equations and (
                     i in self.relation_of_node or i in self.time_event_nodes):
-                return self._relation(i, body)
+                return self._relation(i, body, ctx)
             return self._binary(body["operator"], self.ev(body["lhs"], ctx),
                                 self.ev(body["rhs"], ctx), i)
         if kind == "conditional":
@@ -1004,23 +1020,27 @@ class Converter:
             return a
         return ca.if_else(c, a, b)
 
-    def _relation(self, i: int, body: dict) -> Any:
-        lhs, rhs = self.ev(body["lhs"]), self.ev(body["rhs"])
+    def _relation(self, i: int, body: dict, ctx: _Ctx | None = None) -> Any:
+        lhs, rhs = self.ev(body["lhs"], ctx), self.ev(body["rhs"], ctx)
+        if ctx is not None and ctx.binders:  # one relation node, a switch per element
+            i = -1 - i
         op = body["operator"]
         if isinstance(lhs, np.ndarray) or isinstance(rhs, np.ndarray) or op not in RELATION_OPS:
             return self._binary(op, lhs, rhs, i)
         diff = ca.SX(lhs) - ca.SX(rhs)
         if not any(s.name() in self.varying for s in ca.symvar(diff)):
             return self._compare(op, lhs, rhs)
-        if i in self.switch_of_relation:
+        if i >= 0 and i in self.switch_of_relation:
             return self.switch_of_relation[i]
         key = (op, str(diff))
         if key in self.switch_of_text:  # the same relation elsewhere: one switch
-            self.switch_of_relation[i] = self.switch_of_text[key]
+            if i >= 0:
+                self.switch_of_relation[i] = self.switch_of_text[key]
             return self.switch_of_text[key]
         text = f"{self._text(body['lhs'])} {RELATION_OPS[op]} {self._text(body['rhs'])}"
         sw_sym = self._new_switch(text, diff, op)
-        self.switch_of_relation[i] = sw_sym
+        if i >= 0:
+            self.switch_of_relation[i] = sw_sym
         self.switch_of_text[key] = sw_sym
         return sw_sym
 
@@ -1523,7 +1543,7 @@ class Converter:
                 chain.reverse()
                 combos = itertools.product(*[self._binder_values(d) for d in chain])
                 for combo in combos:
-                    ctx = _Ctx()
+                    ctx = _Ctx(events=True)
                     for d, values in zip(chain, combo, strict=True):
                         for ordinal, value in enumerate(values):
                             ctx.binders[(d, ordinal)] = value
@@ -1545,6 +1565,43 @@ class Converter:
             else:
                 (kind,) = op.keys()
                 raise self.refuse(f"equation of kind '{kind}'", self.name)
+        return rows, texts
+
+    def _array_rows(self, vi: int, node: int, domain: int) -> tuple[list[Any], list[str]]:
+        """``v[i] = expr(i)`` for every value of the domain's binders (an Integer/Boolean
+        array defined by a for-equation): one row per element."""
+        v = self.variables[vi]
+        sym = self.sym[vi]
+        if not isinstance(sym, np.ndarray):
+            raise self.refuse(f"a for-equation defining the scalar '{v['name']}'",
+                              self.where_var(v))
+        chain: list[int] = []
+        d: int | None = domain
+        while d is not None:
+            chain.append(d)
+            d = self.domains[d].get("parent")
+        chain.reverse()
+        rows, texts, seen = [], [], set()
+        for combo in itertools.product(*[self._binder_values(d) for d in chain]):
+            ctx = _Ctx(events=True)
+            for d, values in zip(chain, combo, strict=True):
+                for ordinal, value in enumerate(values):
+                    ctx.binders[(d, ordinal)] = value
+            idx = tuple(int(b) - 1 for b in ctx.binders.values())
+            if len(idx) != sym.ndim or any(not 0 <= k < n for k, n in zip(idx, sym.shape,
+                                                                           strict=True)):
+                raise self.refuse(f"a for-equation of '{v['name']}' whose loop does not "
+                                  "run over its elements", self.where_var(v))
+            val = self.ev(node, ctx)
+            if isinstance(val, np.ndarray):
+                val = val[idx]
+            rows.append(sym[idx] - ca.SX(val))
+            seen.add(idx)
+            texts.append(f"{v['name']}[{', '.join(str(k + 1) for k in idx)}] = "
+                         f"{self._text(node)}  [{self.where_var(v)}]")
+        if len(seen) != sym.size:
+            raise self.refuse(f"a for-equation that defines {len(seen)} of the {sym.size} "
+                              f"elements of '{v['name']}'", self.where_var(v))
         return rows, texts
 
     def _eq_text(self, rid: int) -> str:
@@ -1626,6 +1683,12 @@ class Converter:
                         extra_init_text.append(
                             f"{sc.name} = start value (fixed = true)  [{self.where_var(v)}]"
                         )
+                elif role == "discrete_value" and vi in self.always_array:
+                    sc.kind = "alg"
+                    if stype != "Real":
+                        sc.description = (sc.description + f" ({stype})").strip()
+                        sc.type = "Real"
+                    algs.append(sc)
                 elif role == "discrete_value" and vi in self.always:
                     sc.kind = "alg"
                     if stype != "Real":
@@ -1683,6 +1746,10 @@ class Converter:
         for sym, node, v in always_rows:
             rows.append(sym - ca.SX(self.ev(node)))
             texts.append(f"{v['name']} = {self._text(node)}  [{self.where_var(v)}]")
+        for vi, (node, domain) in self.always_array.items():
+            r, t = self._array_rows(vi, node, domain)
+            rows += r
+            texts += t
         with self._no_function_asserts("a when-equation or reinit"):
             reinits = self._reinits(states) + self._discrete_updates(states)
             reinits += self._pre_defined_updates(states)
@@ -1947,6 +2014,7 @@ class Converter:
         for owner in self.st["discrete_value_owners"]:
             if len(owner.get("targets", [])) == 1 and (
                     owner["targets"][0] in self.always
+                    or owner["targets"][0] in self.always_array
                     or owner["targets"][0] in self.clocked_values
                     or owner["targets"][0] in self.pre_defined):
                 continue
@@ -1981,10 +2049,14 @@ class Converter:
         for owner in owners:
             targets = owner.get("targets", [])
             where = self.line((owner.get("provenance") or {}).get("span"))
-            if owner.get("structure") is not None or not targets or any(
+            names = ", ".join(self.variables[vi]["name"] for vi in targets)
+            if owner.get("structure") is not None:
+                raise self.refuse(f"the Integer/Boolean array '{names}' defined by an array or "
+                                  "for-equation", where)
+            if not targets or any(
                     len(b.get("values", [])) != len(targets) for b in owner["branches"]):
-                raise self.refuse("a when-equation assigning several discrete variables at once "
-                                  "(not one value per variable in every branch)", where)
+                raise self.refuse(f"a when-equation assigning {names} without one value per "
+                                  "variable in every branch", where)
             # when/elsewhen: the first branch has priority -> applied last
             for branch in reversed(owner["branches"]):
                 cond = ca.SX(self._activation(branch.get("activation"), where))

@@ -116,4 +116,15 @@ package Scoping "Modifier scopes, inner/outer, fixed start values, parameters wi
   equation
     der(x) = -k*x;
   end FreeParameterWithoutEquation;
+  model TunableInconsistentInitial "x1 + x2 = 1 and c x1 + c x2 = 2 with c = 3: no solution"
+    parameter Real c = 3 "tunable: singular or not is known only at run time";
+    Real x1;
+    Real x2;
+  initial equation
+    x1 + x2 = 1;
+    c*x1 + c*x2 = 2;
+  equation
+    der(x1) = -x1;
+    der(x2) = -x2;
+  end TunableInconsistentInitial;
 end Scoping;
