@@ -248,6 +248,16 @@ def test_reference_time_column_may_be_capitalised(tmp_path):
     assert ref.time.tolist() == [0.0, 0.5] and ref.columns["x"].tolist() == [1.0, 2.0]
 
 
+def test_commented_out_comparison_signals_are_not_compared(tmp_path):
+    """MAP-LIB comments a signal out with "//" (Clocked HoldWithDAeffects1)."""
+    folder = tmp_path / "A" / "Examples" / "B"
+    folder.mkdir(parents=True)
+    (folder / "comparisonSignals.txt").write_text("time\nx\n// y\n")
+    (folder / "B.csv").write_text('"time","x"\n0,1\n0.5,2\n')
+    ref = conformance.read_reference(tmp_path, "A.Examples.B")
+    assert ref.signals == ["x"]
+
+
 def _write_reference(root: Path, scale: float) -> None:
     folder = root / "TinyLib" / "Examples" / "Step"
     folder.mkdir(parents=True)

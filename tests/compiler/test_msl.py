@@ -220,3 +220,52 @@ def test_noise_densities_match_the_closed_forms(tmp_path):
     for s in sig:
         keep = inner if s == "uniformDensity_y" else slice(None)
         assert np.max(np.abs(res[s][keep] - exact[s][keep])) < 1e-12, s
+
+
+def _controlled_temperature_switch_times() -> list[float]:
+    """Switching instants of Thermal.HeatTransfer.Examples.ControlledTemperature written out
+    by hand: C dT/dt = P - G (T - TAmb), P = R_a i^2 with R_a = R (1 + alpha (T - T_ref)),
+    i = V/(R_a + Ron) with the switch closed (controller output true), V/(1/Goff + R_a)
+    open; the on-off controller (bandwidth 2 K) turns on below ref - 1 and off at ref + 1,
+    ref = 25 degC, ramping to 50 degC over 2..8 s. DOP853 at 1e-12 with located events."""
+    C, G, TAmb, V, R, alpha, Ron, Goff = 1.0, 0.1, 293.15, 10.0, 10.0, 1 / 255, 1e-5, 1e-5
+
+    def ref(t):
+        return 25 + 25 * np.clip((t - 2) / 6, 0, 1)
+
+    def rhs(_, s, on):
+        Ra = R * (1 + alpha * (s[0] - 293.15))
+        i = V / (Ra + Ron) if on else V / (1 / Goff + Ra)
+        return [(Ra * i * i - G * (s[0] - TAmb)) / C]
+
+    t, T, on, times = 0.0, TAmb, True, []
+    while t < 10.0:
+        def event(tt, s, on, _on=on):
+            return (s[0] - 273.15) - (ref(tt) + (1 if _on else -1))
+
+        event.terminal = True
+        stop = next(b for b in (2.0, 8.0, 10.0) if b > t + 1e-12)
+        sol = solve_ivp(rhs, (t, stop), [T], args=(on,), events=event, method="DOP853",
+                        rtol=1e-12, atol=1e-12)
+        t, T = sol.t[-1], sol.y[0, -1]
+        if sol.status == 1:
+            on = not on
+            times.append(t)
+    return times
+
+
+def test_controlled_temperature_hysteresis_matches_an_independent_solution(tmp_path):
+    """The MSL OnOffController (y = pre(y) and u < ref + b/2 or u < ref - b/2: a Boolean
+    through its own pre()) switches where the hand-written model above does, within 2e-4 s
+    at every one of its 18 switchings (the FMU's output grid is 1e-4 s). The Dymola
+    reference drifts 1.3 ms late by the 13th (t = 7.56 s), which the bench reports as a
+    verify failure of onOffController.y."""
+    name = "Modelica.Thermal.HeatTransfer.Examples.ControlledTemperature"
+    fmu = build_fmu(name, [], tmp_path / "out", libraries=[MSL]).fmu
+    res = fmpy.simulate_fmu(str(fmu), stop_time=10.0, output_interval=1e-4,
+                            relative_tolerance=1e-9, output=["onOffController.y"])
+    y = res["onOffController.y"]
+    ours = res["time"][1:][np.diff(y) != 0]
+    exact = _controlled_temperature_switch_times()
+    assert len(ours) == len(exact) == 18
+    assert np.max(np.abs(ours - np.array(exact))) < 2e-4

@@ -8,7 +8,8 @@ MAP-LIB reference results) and by the tests (a small library of our own).
   annotation, with StartTime/StopTime/Interval/Tolerance.
 - :func:`read_reference`: a reference result ``<dir>/<A>/<B>/.../<Name>/<Name>.csv``
   (first column ``time``, quoted headers, as in the MAP-LIB repositories) and its
-  ``comparisonSignals.txt`` (one signal per line, ``time`` first).
+  ``comparisonSignals.txt`` (one signal per line, ``time`` first; lines starting with
+  ``//`` are commented out).
 - :func:`compare_signal`: the simulation interpolated linearly onto the reference
   times must lie within ``rel_tol`` times the signal's range (max - min of the
   reference; for a constant signal ``rel_tol * max(|r|, 1e-12)``). Reference samples
@@ -178,7 +179,8 @@ def read_reference(ref_root: Path, model_name: str) -> Reference:
     path = folder / f"{short}.csv"
     sig_file = folder / "comparisonSignals.txt"
     signals = [s.strip() for s in sig_file.read_text(encoding="utf-8").splitlines() if s.strip()]
-    signals = [s for s in signals if s != "time"]
+    # MAP-LIB comments a signal out with "//" (HoldWithDAeffects1: "// shiftSample1.y")
+    signals = [s for s in signals if s != "time" and not s.startswith("//")]
     with path.open(newline="", encoding="utf-8") as fh:
         reader = csv.reader(fh)
         header = [h.strip() for h in next(reader)]
