@@ -160,3 +160,15 @@ def test_record_values_of_functions(tmp_path):
     assert np.max(np.abs(res["q.a"] - x)) < 1e-8
     assert np.max(np.abs(res["q.b"] - 2 * x)) < 1e-8
     assert np.max(np.abs(res["s"] - (3 + 3 * x))) < 1e-8
+
+
+def test_element_assignments_in_functions(tmp_path):
+    """y[k] := v and m[2, :] := {...}: y = (x, 3 x, 2 x), m = {{0, x}, {3 x, 4 x}} with
+    x = exp(-t)."""
+    fmu = build_fmu("Language.ElementAssignments", [LANGUAGE], tmp_path, frontend="rumoca").fmu
+    names = ["y[1]", "y[2]", "y[3]", "m[1,1]", "m[1,2]", "m[2,1]", "m[2,2]"]
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.1, output=names)
+    x = np.exp(-res["time"])
+    expected = [x, 3 * x, 2 * x, 0 * x, x, 3 * x, 4 * x]
+    for name, e in zip(names, expected, strict=True):
+        assert np.max(np.abs(res[name] - e)) < 1e-8, name

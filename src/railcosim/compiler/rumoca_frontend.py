@@ -739,6 +739,8 @@ class Converter:
             return self._range(i, body, ctx)
         if kind == "clock_transfer":
             return self._clock_transfer(i, body)
+        if kind == "array_update":
+            return self._array_update(i, body, ctx)
         if kind == "record":
             vt = self.vtypes[body["value_type"]]
             names = [f["name"] for f in vt.get("record_fields", [])]
@@ -1193,6 +1195,60 @@ class Converter:
         base = self.ev(body["base"], ctx)
         if not isinstance(base, np.ndarray):
             return self._refuse_node("subscript of a scalar", i)
+        index = self._subscripts(i, base, ctx)
+        # subscripts apply per dimension (vector subscripts as an outer product, not
+        # numpy's paired fancy indexing): one axis at a time, scalars drop their axis
+        out, axis = base, 0
+        try:
+            for sub in index:
+                if isinstance(sub, slice):
+                    axis += 1
+                elif isinstance(sub, list):
+                    if any(j < 0 or j >= out.shape[axis] for j in sub):
+                        raise IndexError
+                    out = np.take(out, sub, axis=axis)
+                    axis += 1
+                else:
+                    if sub < 0 or sub >= out.shape[axis]:
+                        raise IndexError
+                    out = np.take(out, sub, axis=axis)
+        except IndexError:
+            return self._refuse_node(f"subscript out of range (size {base.shape})", i)
+        if isinstance(out, np.ndarray) and out.ndim == 0:
+            return out[()]
+        return out
+
+    def _array_update(self, i: int, body: dict, ctx: _Ctx | None) -> np.ndarray:
+        """``y[k] := v`` (and ``m[2, :] := {...}``) in a function: a copy of the array with
+        the subscripted elements replaced (subscripts per dimension, as when reading)."""
+        base = self.ev(body["base"], ctx)
+        if not isinstance(base, np.ndarray):
+            return self._refuse_node("an element assignment to a scalar", i)
+        index = self._subscripts(i, base, ctx)
+        axes = []
+        for d, sub in enumerate(index):
+            idx = range(base.shape[d]) if isinstance(sub, slice) else (
+                sub if isinstance(sub, list) else [sub])
+            if any(j < 0 or j >= base.shape[d] for j in idx):
+                return self._refuse_node(f"subscript out of range (size {base.shape})", i)
+            axes.append(list(idx))
+        axes += [list(range(n)) for n in base.shape[len(index):]]
+        shape = tuple(len(a) for a in axes)
+        kept = tuple(len(a) for a, sub in zip(axes, index + [slice(None)] * len(axes),
+                                              strict=False) if not isinstance(sub, int))
+        value = self.ev(body["value"], ctx)
+        if isinstance(value, np.ndarray):
+            if value.shape != kept:
+                return self._refuse_node(f"an element assignment of an array of size "
+                                         f"{value.shape} to a part of size {kept}", i)
+            value = value.reshape(shape)
+        out = base.copy()
+        out[np.ix_(*axes)] = value
+        return out
+
+    def _subscripts(self, i: int, base: np.ndarray, ctx: _Ctx | None) -> list[Any]:
+        """The subscripts of node ``i`` on ``base``: per dimension a slice (``:``), a list
+        of 0-based indices (a vector subscript) or one 0-based index."""
         index: list[Any] = []
         for s in self.node_subs[i]:
             k = s.get("kind")
@@ -1224,27 +1280,7 @@ class Converter:
                 return self._refuse_node(f"a subscript of kind '{kind}'", i)
         if len(index) > base.ndim:
             return self._refuse_node(f"{len(index)} subscripts of an array of size {base.shape}", i)
-        # subscripts apply per dimension (vector subscripts as an outer product, not
-        # numpy's paired fancy indexing): one axis at a time, scalars drop their axis
-        out, axis = base, 0
-        try:
-            for sub in index:
-                if isinstance(sub, slice):
-                    axis += 1
-                elif isinstance(sub, list):
-                    if any(j < 0 or j >= out.shape[axis] for j in sub):
-                        raise IndexError
-                    out = np.take(out, sub, axis=axis)
-                    axis += 1
-                else:
-                    if sub < 0 or sub >= out.shape[axis]:
-                        raise IndexError
-                    out = np.take(out, sub, axis=axis)
-        except IndexError:
-            return self._refuse_node(f"subscript out of range (size {base.shape})", i)
-        if isinstance(out, np.ndarray) and out.ndim == 0:
-            return out[()]
-        return out
+        return index
 
     def _builtin(self, name: str, args: list[Any], i: int) -> Any:
         if any(isinstance(a, _Record) for a in args):

@@ -176,4 +176,28 @@ package Language "Test models: language constructs, supported or refused"
     q = makePair(x);
     s = pairSum(k) + pairSum(makePair(x));
   end RecordValues;
+  function scatter "element assignments in a function: y = (x, 3 x, 2 x)"
+    input Real x;
+    output Real y[3];
+  algorithm
+    y := zeros(3);
+    y[1] := x;
+    y[3] := 2*x;
+    y[2] := y[1] + y[3];
+  end scatter;
+  function fillRows "element and row assignments of a matrix: {{0, x}, {3 x, 4 x}}"
+    input Real x;
+    output Real m[2, 2];
+  algorithm
+    m := zeros(2, 2);
+    m[1, 2] := x;
+    m[2, :] := {3*x, 4*x};
+  end fillRows;
+  model ElementAssignments "y[k] := v and m[2, :] := {...} in functions"
+    Real x(start = 1, fixed = true) "x = exp(-t)";
+    Real y[3] = scatter(x);
+    Real m[2, 2] = fillRows(x);
+  equation
+    der(x) = -x;
+  end ElementAssignments;
 end Language;
