@@ -409,3 +409,18 @@ def test_when_clauses_firing_together_read_each_others_new_values(fmu):
     t = res["time"]
     assert np.array_equal(res["a"], np.where(t >= 0.1, np.floor(t - 0.1 + 1e-9) + 1, 0))
     assert np.array_equal(res["b"], np.where(t >= 0.1, 11, 0))
+
+
+@pytest.mark.parametrize("start", [0.0, 0.013])
+def test_sample_anchored_at_the_start_time(fmu, start):
+    """The ticks of sample(t0 + 1/f, 1/f) with t0 = time at initialization are start +
+    k/50 (k >= 1) whatever the start time; x restarts at each and y_last = f x = 1."""
+    res = simulate_fmu(
+        str(fmu("SampleFromStart")), start_time=start, stop_time=start + 0.1,
+        output_interval=0.005, relative_tolerance=1e-10, output=["x", "y_last", "n"],
+    )
+    since = res["time"] - start
+    n = np.floor(since * 50 + 1e-9)
+    assert np.array_equal(res["n"], n)
+    assert np.max(np.abs(res["x"] - (since - n / 50))) < 1e-9
+    assert np.max(np.abs(res["y_last"] - np.where(n > 0, 1.0, 0.0))) < 1e-9

@@ -546,6 +546,7 @@ class Converter:
         self.clock_switch: dict[int | str, Any] = {}
         self.extra_states: list[tuple[Scalar, Any]] = []
         self.extra_reinits: list[tuple[str, Any, Any]] = []
+        self.clock_init_rows: list[tuple[Any, str]] = []  # initial equations of clocks
         self.varying: set[str] = set()
         self.in_equations = False
         self.in_reinit = False
@@ -1071,7 +1072,8 @@ class Converter:
         to these)."""
         kind = self.st["clocks"][c].get("kind", {})
         per = kind.get("periodic") if isinstance(kind, dict) else None
-        if not per or per.get("anchor") != "absolute" or "lattice" not in per:
+        if not per or per.get("anchor") not in ("absolute", "simulation_start") \
+                or "lattice" not in per:
             return None
         lat = per["lattice"]
         return (int(lat["period"]["num"]), int(lat["period"]["den"]),
@@ -1106,6 +1108,18 @@ class Converter:
         # 3*(1/10) != 1*(3/10) in floating point)
         pn, pd, fn, fd = self._clock_rational(c)  # type: ignore[misc]
         tick_time = (fn * pd + count * (pn * fd)) / (fd * pd)
+        kind = self.st["clocks"][c]["kind"]["periodic"]
+        if kind.get("anchor") == "simulation_start":
+            # sample(t0 + phase, period) with t0 the start time (MSL Blocks.Math.Mean): a
+            # held origin determined at initialization by origin = time
+            oname = f"_sample{c + 1}_origin"
+            origin = ca.SX.sym(oname)
+            osc = Scalar(oname, "state", sym=origin, start=0.0, fixed=False, protected=True,
+                         description="start time of the simulation (origin of the ticks)")
+            self.extra_states.append((osc, ca.SX.sym(f"der({oname})")))
+            self.clock_init_rows.append((origin - self.time,
+                                         f"{oname} = time (start of the simulation)"))
+            tick_time = origin + tick_time
         sw = self._new_switch(f"sample({phase:g}, {period:g})", self.time - tick_time,
                               "greater_equal", initial_edge=True)
         self.extra_reinits.append((name, sw, count + 1))
@@ -1827,8 +1841,8 @@ class Converter:
             extra_init_text.append(f"{var['name']} = {self._text(entry['value'])}  [{where}]")
         with self._no_function_asserts("an initial equation"):
             irows, itexts = self.residuals("initialization_equation_operations")
-        irows += extra_init
-        itexts += extra_init_text
+        irows += extra_init + [r for r, _ in self.clock_init_rows]
+        itexts += extra_init_text + [t for _, t in self.clock_init_rows]
         asserts, assert_rows = self._asserts()
         for a_name, row in assert_rows:
             sym = ca.SX.sym(a_name)

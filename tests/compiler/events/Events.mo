@@ -281,4 +281,20 @@ package Events "when/reinit with state events located by the runtime"
       b = a + 10;
     end when;
   end SimultaneousWhens;
+  model SampleFromStart "sample(t0 + 1/f, 1/f) with t0 = the start time (MSL Blocks.Math.Mean)"
+    parameter Real f = 50 "frequency [1/s]";
+    parameter Real t0(fixed = false) "start time [s]";
+    Real x(start = 0, fixed = true) "time since the last tick [s]";
+    discrete Real y_last(start = 0, fixed = true) "f x at the last tick";
+    Integer n(start = 0, fixed = true) "ticks";
+  initial equation
+    t0 = time;
+  equation
+    der(x) = 1;
+    when sample(t0 + 1/f, 1/f) then
+      y_last = f*pre(x);
+      n = pre(n) + 1;
+      reinit(x, 0);
+    end when;
+  end SampleFromStart;
 end Events;
