@@ -424,3 +424,17 @@ def test_sample_anchored_at_the_start_time(fmu, start):
     assert np.array_equal(res["n"], n)
     assert np.max(np.abs(res["x"] - (since - n / 50))) < 1e-9
     assert np.max(np.abs(res["y_last"] - np.where(n > 0, 1.0, 0.0))) < 1e-9
+
+
+def test_vector_clock_partition_and_subsample_of_a_vector(fmu):
+    """y_k = y_(k-1) + 0.25 (1, 2) exp(-t_k) at t_k = k/4; a = subSample(y, 2) holds the y
+    of every second tick (the new one at those ticks)."""
+    res = simulate_fmu(
+        str(fmu("ClockedVector")), stop_time=1.6, output_interval=0.05,
+        relative_tolerance=1e-10, output=["y[1]", "y[2]", "a[1]", "a[2]"],
+    )
+    k = np.floor(res["time"] / 0.25 + 1e-9).astype(int)
+    y1 = np.cumsum(0.25 * np.exp(-np.arange(8) * 0.25))
+    for j, scale in ((1, 1.0), (2, 2.0)):
+        assert np.max(np.abs(res[f"y[{j}]"] - scale * y1[k])) < 1e-8
+        assert np.max(np.abs(res[f"a[{j}]"] - scale * y1[2 * (k // 2)])) < 1e-8

@@ -633,7 +633,8 @@ class Converter:
         # listed like one defined always (sample(u) lowered to pre(u)); it is an equation
         # of its clock partition instead: solved at the ticks, held between them.
         self.clocked_values: dict[int, int] = {}  # variable -> value node
-        self.after_event: dict[int, Any] = {}  # clocked variable -> its value after an event
+        #: (clocked variable, element) -> its value after an event
+        self.after_event: dict[tuple[int, int], Any] = {}
         for own in self.st.get("clock_ownerships", []):
             var = own.get("variable")
             if var in self.always:
@@ -814,9 +815,7 @@ class Converter:
             return self.sym[self.st["previous_values"][cv]["variable"]]
         if ck in ("discrete_real", "discrete_value") and self.new_values is not None:
             # the value after the update (solved for in a when-equation)
-            if cv not in self.new_values:
-                self.new_values[cv] = ca.SX.sym(f"new({self.variables[cv]['name']})")
-            return self.new_values[cv]
+            return self._new_value_sym(cv)
         if ck in ("discrete_real", "discrete_value", "pre_discrete_real", "pre_discrete_value"):
             # discrete variables are held states (der = 0) updated at events; between
             # events and before the update at an event, pre(v) = v
@@ -2014,13 +2013,13 @@ class Converter:
             raise self.refuse("a when-condition that is constant (initial(), terminal())", where)
         return trig
 
-    def _update_value(self, node: int) -> Any:
+    def _update_value(self, node: int, arrays: bool = False) -> Any:
         self.in_reinit = True
         try:
             value = self.ev(node, _Ctx())
         finally:
             self.in_reinit = False
-        if isinstance(value, (np.ndarray, str)):
+        if isinstance(value, str) or (isinstance(value, np.ndarray) and not arrays):
             raise self.refuse("a when-equation with an array or String value",
                               self.where_node(node))
         return value
@@ -2129,10 +2128,11 @@ class Converter:
             after[vi] = ca.if_else(fire, value, after.get(vi, ca.SX(self.sym[vi])))
         # discrete variables no when-equation here assigns: their value after the event if
         # a clock partition sets them, else the value before the event
-        rest = [vi for vi in news if vi not in after]
+        rest = [key for key in self._elements_of(news) if key[0] not in after]
         if rest:
-            rf, rt = (ca.vertcat(*[news[r] for r in rest]),
-                      ca.vertcat(*[self.after_event.get(r, ca.SX(self.sym[r])) for r in rest]))
+            flat = self._elements_of(news)
+            rf, rt = (ca.vertcat(*[flat[k] for k in rest]),
+                      ca.vertcat(*[self.after_event.get(k, self._held(k)) for k in rest]))
             after = {vi: ca.substitute(v, rf, rt) for vi, v in after.items()}
             clauses = [(vi, c, ca.substitute(v, rf, rt), t, n) for vi, c, v, t, n in clauses]
         resolved: dict[int, Any] = {}
@@ -2215,41 +2215,64 @@ class Converter:
             return node["clock"]
         return None
 
+    def _new_value_sym(self, vi: int) -> Any:
+        """The symbol(s) of ``vi``'s value after the event in ``self.new_values`` (an array
+        of them for an array variable)."""
+        assert self.new_values is not None
+        if vi not in self.new_values:
+            base = self.sym[vi]
+            if isinstance(base, np.ndarray):
+                arr = np.empty(base.shape, dtype=object)
+                for idx in np.ndindex(base.shape):
+                    arr[idx] = ca.SX.sym(f"new({base[idx].name()})")
+                self.new_values[vi] = arr
+            else:
+                self.new_values[vi] = ca.SX.sym(f"new({self.variables[vi]['name']})")
+        return self.new_values[vi]
+
+    def _elements_of(self, values: dict[int, Any]) -> dict[tuple[int, int], Any]:
+        """{variable: symbol or array} -> {(variable, element): symbol} (row-major)."""
+        return {(vi, k): e for vi, v in values.items() for k, e in enumerate(self._elements(v))}
+
+    def _element_name(self, key: tuple[int, int]) -> str:
+        return self._elements(self.sym[key[0]])[key[1]].name()
+
+    def _held(self, key: tuple[int, int]) -> Any:
+        return ca.SX(self._elements(self.sym[key[0]])[key[1]])
+
     def _partition_equation(self, node: int, where: str, target: int | None = None
-                            ) -> tuple[int, Any, dict[int, Any]]:
+                            ) -> tuple[int, list[Any], dict[tuple[int, int], Any]]:
         """An equation of a clock partition (``y = previous(y) + T*u``, ``u = sample(x, c)``):
         its residual with the clocked variables as their values after the tick (``new(v)``
         symbols) and ``previous(v)`` as the held value; returns (clock, residual, new).
-        ``node`` is the residual, or with ``target`` the value of ``target = value``."""
+        ``node`` is the residual, or with ``target`` the value of ``target = value``; an
+        array equation gives one residual per element. Keys of ``new`` are (variable,
+        element)."""
         # one new(v) symbol per clocked variable, shared by all equations of the partitions
         self.new_values = self.__dict__.setdefault("_tick_values", {})
         self.in_partition = True
         try:
-            r = self._update_value(node)
+            r = self._update_value(node, arrays=True)
             if target is not None:
-                if target not in self.new_values:
-                    self.new_values[target] = ca.SX.sym(
-                        f"new({self.variables[target]['name']})")
-                r = self.new_values[target] - ca.SX(r)
-            r = self._pre_of(r)  # the left limit at the tick (relations before the event)
-            new = {vi: sym for vi, sym in self.new_values.items()
-                   if ca.depends_on(ca.SX(r), sym)}
+                r = self._new_value_sym(target) - r
+            # the left limit at the tick (relations before the event)
+            rows = [ca.SX(self._pre_of(ca.SX(e))) for e in self._elements(r)]
+            new = {key: sym for key, sym in self._elements_of(self.new_values).items()
+                   if any(ca.depends_on(row, sym) for row in rows)}
         finally:
             self.new_values = None
             self.in_partition = False
-        clocks = {self.clock_of.get(vi) for vi in new}
+        clocks = {self.clock_of.get(key[0]) for key in new}
         if None in clocks or not new:
-            names = [self.variables[vi]["name"] for vi in new if vi not in self.clock_of]
+            names = sorted({self.variables[key[0]]["name"] for key in new
+                            if key[0] not in self.clock_of})
             raise self.refuse(
                 "a discrete equation outside when and outside a clock partition"
                 + (f" (of {', '.join(names)})" if names else ""), where)
         if len(clocks) > 1:
             raise self.refuse("an equation relating variables of different clocks (use "
                               "sample/hold between them)", where)
-        for vi in new:
-            if self.dims(self.variables[vi]["value_type"]):
-                raise self.refuse(f"a clocked array '{self.variables[vi]['name']}'", where)
-        return clocks.pop(), ca.SX(r), new
+        return clocks.pop(), rows, new
 
     def _clock_transfer(self, i: int, body: dict) -> Any:
         """subSample/superSample/shiftSample(u, ...) in a clocked equation: a placeholder for
@@ -2265,8 +2288,15 @@ class Converter:
             return self._refuse_node(f"{what}()", i)
         transfers = self.__dict__.setdefault("_transfers", {})
         if i not in transfers:
-            transfers[i] = (ca.SX.sym(f"_transfer{len(transfers) + 1}"), body["source"],
-                            int(body["source_clock"]), what)
+            shape = np.shape(self.ev(body["source"], _Ctx()))  # a vector signal: one each
+            name = f"_transfer{len(transfers) + 1}"
+            if shape:
+                ph: Any = np.empty(shape, dtype=object)
+                for idx in np.ndindex(shape):
+                    ph[idx] = ca.SX.sym(f"{name}[{','.join(str(k + 1) for k in idx)}]")
+            else:
+                ph = ca.SX.sym(name)
+            transfers[i] = (ph, body["source"], int(body["source_clock"]), what)
         return transfers[i][0]
 
     def _clock_partitions(self, partitions: dict[int, list[tuple[Any, dict[int, Any], str, str]]],
@@ -2276,13 +2306,14 @@ class Converter:
         the source clock ticks at the same instant (subSample: always; superSample: at
         every factor-th tick) and its held value otherwise."""
         transfers: dict[int, tuple[Any, int, int, str]] = self.__dict__.get("_transfers", {})
-        solved: dict[int, dict[int, Any]] = {}
+        solved: dict[int, dict[tuple[int, int], Any]] = {}
         out: list[Reinit] = []
         remaining = dict(partitions)
         while remaining:
             for clock, eqs in remaining.items():
                 used = [t for t in transfers.values()
-                        if any(ca.depends_on(r, t[0]) for r, _, _, _ in eqs)]
+                        if any(ca.depends_on(row, ph) for rows, _, _, _ in eqs for row in rows
+                               for ph in self._elements(t[0]))]
                 if any(src == clock for _, _, src, _ in used):
                     raise self.refuse("a clock transfer (subSample, superSample, shiftSample) "
                                       "within one clock partition", eqs[0][2])
@@ -2294,64 +2325,76 @@ class Converter:
                                   next(iter(remaining.values()))[0][2])
             del remaining[clock]
             if used:
-                syms = [t[0] for t in used]
-                vals = [self._transfer_value(node, src, solved[src], what)
-                        for _, node, src, what in used]
-                eqs = [(ca.substitute(r, ca.vertcat(*syms), ca.vertcat(*vals)), new, w, t)
-                       for r, new, w, t in eqs]
+                syms, vals = [], []
+                for ph, node, src, what in used:
+                    syms += self._elements(ph)
+                    vals += self._elements(self._transfer_value(node, src, solved[src], what))
+                sv, vv = ca.vertcat(*syms), ca.vertcat(*[ca.SX(v) for v in vals])
+                eqs = [([ca.substitute(row, sv, vv) for row in rows], new, w, t)
+                       for rows, new, w, t in eqs]
             reinits, solution = self._partition_updates(clock, eqs, index)
             solved[clock] = solution
             out.extend(reinits)
             # the value after an event, for when-equations that read a clocked variable
             tick = ca.SX(self._clock_switch(clock))
             fires = ca.logic_and(tick, ca.logic_not(ca.SX(self._pre_of(tick))))
-            for vi, value in solution.items():
-                self.after_event[vi] = ca.if_else(fires, value, ca.SX(self.sym[vi]))
+            for key, value in solution.items():
+                self.after_event[key] = ca.if_else(fires, value, self._held(key))
         return out
 
-    def _transfer_value(self, node: int, src: int, solution: dict[int, Any], what: str) -> Any:
+    def _transfer_value(self, node: int, src: int, solution: dict[tuple[int, int], Any],
+                        what: str) -> Any:
         """The value that a clock transfer reads from partition ``src``: new if ``src``
-        ticks at this event, else held."""
+        ticks at this event, else held (elementwise for a vector)."""
         self.new_values = self.__dict__.setdefault("_tick_values", {})
         self.in_partition = True
         try:
-            expr = ca.SX(self._update_value(node))
+            value = self._update_value(node, arrays=True)
         finally:
             self.new_values = None
             self.in_partition = False
-        news = {vi: sym for vi, sym in self.__dict__["_tick_values"].items()
-                if ca.depends_on(expr, sym)}
-        foreign = [self.variables[vi]["name"] for vi in news if vi not in solution]
-        if foreign:
-            raise self.refuse(f"{what}() of variables of another clock ({', '.join(foreign)})",
-                              self.where_node(node))
-        if not news:
-            return expr
-        syms = ca.vertcat(*news.values())
-        new_value = ca.substitute(expr, syms, ca.vertcat(*[solution[vi] for vi in news]))
-        held = ca.substitute(expr, syms, ca.vertcat(*[ca.SX(self.sym[vi]) for vi in news]))
         tick = ca.SX(self._clock_switch(src))
         fires = ca.logic_and(tick, ca.logic_not(ca.SX(self._pre_of(tick))))
-        return ca.if_else(fires, new_value, held)
+        allnew = self._elements_of(self.__dict__["_tick_values"])
+
+        def one(e: Any) -> Any:
+            expr = ca.SX(e)
+            news = {key: sym for key, sym in allnew.items() if ca.depends_on(expr, sym)}
+            foreign = sorted({self.variables[key[0]]["name"] for key in news
+                              if key not in solution})
+            if foreign:
+                raise self.refuse(f"{what}() of variables of another clock "
+                                  f"({', '.join(foreign)})", self.where_node(node))
+            if not news:
+                return expr
+            syms = ca.vertcat(*news.values())
+            new_value = ca.substitute(expr, syms, ca.vertcat(*[solution[k] for k in news]))
+            held = ca.substitute(expr, syms, ca.vertcat(*[self._held(k) for k in news]))
+            return ca.if_else(fires, new_value, held)
+
+        if isinstance(value, np.ndarray):
+            return np.vectorize(one, otypes=[object])(value)
+        return one(value)
 
     def _partition_updates(self, clock: int, eqs: list[tuple[Any, dict[int, Any], str, str]],
-                           index: dict[str, int]) -> tuple[list[Reinit], dict[int, Any]]:
+                           index: dict[str, int]
+                           ) -> tuple[list[Reinit], dict[tuple[int, int], Any]]:
         """The equations of one clock partition, solved at each tick: every equation must
         determine one clocked variable explicitly (sorted; an algebraic loop between clocked
         variables is refused). The values after the tick are updates of the held states at
         the tick event (all from the values before the tick), with previous(v) the held
         value of v."""
-        unknowns: dict[int, Any] = {}
+        unknowns: dict[tuple[int, int], Any] = {}
         for _, new, _, _ in eqs:
             unknowns.update(new)
-        if len(unknowns) != len(eqs):
-            names = ", ".join(sorted(self.variables[vi]["name"] for vi in unknowns))
-            raise self.refuse(f"a clock partition with {len(eqs)} equations for "
+        pending = [(row, where, text) for rows, _, where, text in eqs for row in rows]
+        if len(unknowns) != len(pending):
+            names = ", ".join(sorted(self._element_name(k) for k in unknowns))
+            raise self.refuse(f"a clock partition with {len(pending)} equations for "
                               f"{len(unknowns)} clocked variables ({names})", eqs[0][2])
         syms = unknowns  # each solved value is in the pre-tick values only: the solved
-        solved: dict[int, Any] = {}  # ones are substituted into the pending equations
-        texts: dict[int, str] = {}
-        pending = [(r, where, text) for r, _, where, text in eqs]
+        solved: dict[tuple[int, int], Any] = {}  # ones are substituted into the pending
+        texts: dict[tuple[int, int], str] = {}  # equations
         while pending:
             for k, (r, where, text) in enumerate(pending):
                 open_ = [vi for vi, sym in syms.items()
@@ -2363,7 +2406,7 @@ class Converter:
                 slope = ca.jacobian(r, tgt)
                 if ca.depends_on(slope, tgt) or (slope.is_constant() and float(slope) == 0.0):
                     raise self.refuse(f"a clocked equation that is not explicit in "
-                                      f"'{self.variables[vi]['name']}'", where)
+                                      f"'{self._element_name(vi)}'", where)
                 solved[vi] = ca.substitute(tgt - r / slope, tgt, ca.SX(0))
                 texts[vi] = text
                 rest = []
@@ -2372,17 +2415,16 @@ class Converter:
                 pending = rest
                 break
             else:
-                names = ", ".join(sorted(self.variables[vi]["name"] for vi in syms
-                                         if vi not in solved))
+                names = ", ".join(sorted(self._element_name(k) for k in syms if k not in solved))
                 raise self.refuse(f"an algebraic loop between the clocked variables {names}",
                                   pending[0][1])
         tick = self._clock_switch(clock)
         # continuous-time values enter a clocked partition only through sample(), whose
         # value is the left limit at the tick (also where other variables use it)
         return [
-            Reinit(index[self.sym[vi].name()], ca.SX(tick), value,
-                   f"at each tick of clock {clock + 1}: {texts[vi]}", left_limit=True)
-            for vi, value in solved.items()
+            Reinit(index[self._element_name(key)], ca.SX(tick), value,
+                   f"at each tick of clock {clock + 1}: {texts[key]}", left_limit=True)
+            for key, value in solved.items()
         ], solved
 
     def _pre_of(self, expr: Any) -> Any:

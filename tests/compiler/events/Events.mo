@@ -297,4 +297,16 @@ package Events "when/reinit with state events located by the runtime"
       reinit(x, 0);
     end when;
   end SampleFromStart;
+  model ClockedVector "a vector clock partition and subSample of a vector"
+    Clock c = Clock(1, 4) "periodic clock, 0.25 s";
+    Real x[2](each fixed = true, start = {1, 2}) "x = (1, 2) exp(-t)";
+    Real xs[2] "sample(x, c)";
+    Real y[2](each start = 0) "previous(y) + 0.25 xs";
+    Real a[2] "subSample(y, 2)";
+  equation
+    der(x) = -x;
+    xs = sample(x, c);
+    y = previous(y) + 0.25*xs;
+    a = subSample(y, 2);
+  end ClockedVector;
 end Events;
