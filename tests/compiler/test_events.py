@@ -438,3 +438,17 @@ def test_vector_clock_partition_and_subsample_of_a_vector(fmu):
     for j, scale in ((1, 1.0), (2, 2.0)):
         assert np.max(np.abs(res[f"y[{j}]"] - scale * y1[k])) < 1e-8
         assert np.max(np.abs(res[f"a[{j}]"] - scale * y1[2 * (k // 2)])) < 1e-8
+
+
+def test_event_clock_ticks_at_the_rising_edges_of_its_condition(fmu):
+    """Clock(b), b = sin(10 t) > 0.5: ticks at t_k = asin(0.5)/10 + k 2 pi/10; xs = x(t_k)
+    = t_k and n counts the ticks."""
+    res = simulate_fmu(
+        str(fmu("EventClock")), stop_time=2.0, output_interval=0.01,
+        relative_tolerance=1e-10, output=["xs", "n"],
+    )
+    tk = np.arcsin(0.5) / 10 + 2 * np.pi / 10 * np.arange(4)
+    n = np.searchsorted(tk, res["time"], side="right")
+    assert np.array_equal(res["n"], n)
+    xs = np.where(n > 0, tk[np.maximum(n - 1, 0)], 0.0)
+    assert np.max(np.abs(res["xs"] - xs)) < 1e-9

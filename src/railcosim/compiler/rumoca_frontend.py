@@ -1089,6 +1089,17 @@ class Converter:
         ``k := k + 1`` at each tick (tick times without accumulated rounding)."""
         if c in self.clock_switch:
             return self.clock_switch[c]
+        kind = self.st["clocks"][c].get("kind", {})
+        if isinstance(kind, dict) and isinstance(kind.get("triggered"), int):
+            # an event clock Clock(b): ticks where the Boolean b (defined by relations)
+            # becomes true; its partition's updates fire on that edge
+            sw = self._event_cond(kind["triggered"])
+            if _is_num(sw):
+                raise self.refuse("an event clock with a constant condition",
+                                  self.line((self.st["clocks"][c].get("provenance") or {})
+                                            .get("span")))
+            self.clock_switch[c] = sw
+            return sw
         lattice = self._clock_lattice(c)
         if lattice is None:
             kind = self.st["clocks"][c].get("kind", {})

@@ -309,4 +309,15 @@ package Events "when/reinit with state events located by the runtime"
     y = previous(y) + 0.25*xs;
     a = subSample(y, 2);
   end ClockedVector;
+  model EventClock "Clock(b): ticks where b = sin(10 t) > 0.5 becomes true"
+    Real x(start = 0, fixed = true) "x = t";
+    Boolean b = sin(10*time) > 0.5 "the clock condition";
+    Clock c = Clock(b) "event clock";
+    Real xs "sample(x, c): the tick times";
+    Integer n(start = 0) "ticks";
+  equation
+    der(x) = 1;
+    xs = sample(x, c);
+    n = previous(n) + (if xs >= 0 then 1 else 0);
+  end EventClock;
 end Events;
