@@ -371,13 +371,19 @@ def test_a_boolean_defined_through_its_own_pre_keeps_its_hysteresis(fmu):
 def test_a_boolean_that_never_settles_is_an_error(fmu):
     """b = not pre(b) has no consistent value at any event: initialization stops naming
     the equation instead of choosing one."""
-    messages: list[str] = []
+    from fmpy import extract, read_model_description
+    from fmpy.fmi1 import FMICallException
 
-    def logger(env, instance, status, category, message):
-        messages.append(message.decode())
+    from .test_fmi_runtime import logging_slave
 
-    with pytest.raises(Exception):  # noqa: B017 - FMPy raises its FMICallException
-        simulate_fmu(str(fmu("Toggle")), stop_time=1.0, logger=logger)
+    path = fmu("Toggle")
+    # FMU2Slave with a plain logger: simulate_fmu(logger=...) leaves a process-global
+    # logger proxy that dangles after the test and crashes later FMU calls
+    slave, messages = logging_slave(extract(str(path)), read_model_description(str(path)),
+                                    "toggle")
+    with pytest.raises(FMICallException):
+        slave.init()
+    slave.fmu.freeInstance()
     assert any("did not settle" in m and "b = " in m for m in messages), messages
 
 

@@ -98,18 +98,29 @@ def test_subscript_zero_is_refused(tmp_path):
 
 
 def _logged_run(fmu: Path, stop: float, output: list[str]):
-    """simulate_fmu with the FMU's log messages collected: (result or the exception, log)."""
-    messages: list[str] = []
+    """Run the FMU in steps of 0.01 s with its log messages collected: (the rows of
+    (time, outputs...) so far, the exception that stopped the run or None, the log).
+    Through FMU2Slave with a plain logger callback: simulate_fmu(logger=...) registers a
+    process-global logger proxy that dangles after the test and crashes later FMU calls."""
+    from fmpy import extract, read_model_description
 
-    def logger(env, instance, status, category, message):
-        messages.append(message.decode())
+    from .test_fmi_runtime import logging_slave
 
+    md = read_model_description(str(fmu))
+    slave, messages = logging_slave(extract(str(fmu)), md, "logged")
+    rows, error = [], None
     try:
-        res = simulate_fmu(str(fmu), stop_time=stop, output_interval=0.01, output=output,
-                           logger=logger)
+        slave.init(tol=1e-8)
+        t = 0.0
+        rows.append((t, *slave.get(*output)))
+        while t < stop - 1e-12:
+            slave.fmu.doStep(t, 0.01)
+            t = round(t + 0.01, 10)
+            rows.append((t, *slave.get(*output)))
     except Exception as exc:  # the FMU's error status, raised by FMPy
-        return exc, messages
-    return res, messages
+        error = exc
+    slave.fmu.freeInstance()
+    return np.array(rows), error, messages
 
 
 def test_function_asserts_are_checked_only_where_the_call_is_evaluated(tmp_path):
@@ -118,12 +129,13 @@ def test_function_asserts_are_checked_only_where_the_call_is_evaluated(tmp_path)
     binding e = unitVector(n) is (1, 2, 2)/3."""
     fmu = build_fmu("Language.FunctionAssertGuarded", [LANGUAGE], tmp_path, frontend="rumoca",
                     use_cache=False).fmu
-    res, log = _logged_run(fmu, 2.0, ["y", "e[1]", "e[3]"])
-    assert not isinstance(res, Exception), log
-    t = res["time"]
-    assert np.max(np.abs(res["y"] - np.sqrt(np.clip(1 - t, 0, None)))) < 1e-6
-    assert res["e[1]"][0] == pytest.approx(1 / 3, rel=1e-15)
-    assert res["e[3]"][0] == pytest.approx(2 / 3, rel=1e-15)
+    rows, error, log = _logged_run(fmu, 2.0, ["y", "e[1]", "e[3]"])
+    assert error is None, log
+    t = rows[:, 0]
+    assert abs(t[-1] - 2.0) < 1e-9
+    assert np.max(np.abs(rows[:, 1] - np.sqrt(np.clip(1 - t, 0, None)))) < 1e-6
+    assert rows[0, 2] == pytest.approx(1 / 3, rel=1e-15)
+    assert rows[0, 3] == pytest.approx(2 / 3, rel=1e-15)
 
 
 def test_a_violated_function_assert_stops_the_run_with_its_message(tmp_path):
@@ -131,8 +143,8 @@ def test_a_violated_function_assert_stops_the_run_with_its_message(tmp_path):
     function's message (never a NaN result)."""
     fmu = build_fmu("Language.FunctionAssertFails", [LANGUAGE], tmp_path, frontend="rumoca",
                     use_cache=False).fmu
-    res, log = _logged_run(fmu, 2.0, ["y"])
-    assert isinstance(res, Exception)
+    rows, error, log = _logged_run(fmu, 2.0, ["y"])
+    assert error is not None and rows[-1, 0] < 1.02
     failed = [m for m in log if "checkedSqrt: u must be non-negative" in m]
     assert failed, log
     t_fail = float(failed[0].split("assertion failed at t=")[1].split(":")[0])
