@@ -239,22 +239,24 @@ def test_coarse_output_grid_fails_a_fast_transient_that_the_reference_grid_passe
     assert conformance.reference_settings(tmp_path, "A.Examples.Missing") == {}
 
 
-def test_reference_time_column_may_be_capitalised(tmp_path):
-    folder = tmp_path / "A" / "Examples" / "B"
+def _tiny_reference(root: Path, signals: str, header: str) -> conformance.Reference:
+    """A reference folder A/Examples/B with the given comparisonSignals.txt and CSV
+    header (two rows, x = 1 and 2 at t = 0 and 0.5), read back."""
+    folder = root / "A" / "Examples" / "B"
     folder.mkdir(parents=True)
-    (folder / "comparisonSignals.txt").write_text("time\nx\n")
-    (folder / "B.csv").write_text('"Time","x"\n0,1\n0.5,2\n')
-    ref = conformance.read_reference(tmp_path, "A.Examples.B")
+    (folder / "comparisonSignals.txt").write_text(signals)
+    (folder / "B.csv").write_text(f"{header}\n0,1\n0.5,2\n")
+    return conformance.read_reference(root, "A.Examples.B")
+
+
+def test_reference_time_column_may_be_capitalised(tmp_path):
+    ref = _tiny_reference(tmp_path, "time\nx\n", '"Time","x"')
     assert ref.time.tolist() == [0.0, 0.5] and ref.columns["x"].tolist() == [1.0, 2.0]
 
 
 def test_commented_out_comparison_signals_are_not_compared(tmp_path):
     """MAP-LIB comments a signal out with "//" (Clocked HoldWithDAeffects1)."""
-    folder = tmp_path / "A" / "Examples" / "B"
-    folder.mkdir(parents=True)
-    (folder / "comparisonSignals.txt").write_text("time\nx\n// y\n")
-    (folder / "B.csv").write_text('"time","x"\n0,1\n0.5,2\n')
-    ref = conformance.read_reference(tmp_path, "A.Examples.B")
+    ref = _tiny_reference(tmp_path, "time\nx\n// y\n", '"time","x"')
     assert ref.signals == ["x"]
 
 

@@ -1743,19 +1743,16 @@ class Converter:
                         extra_init_text.append(
                             f"{sc.name} = start value (fixed = true)  [{self.where_var(v)}]"
                         )
-                elif role == "discrete_value" and vi in self.always_array:
+                elif role == "discrete_value" and (vi in self.always or vi in self.always_array):
+                    # an Integer/Boolean defined outside when: algebraic (arrays: their rows
+                    # come from _array_rows)
                     sc.kind = "alg"
                     if stype != "Real":
                         sc.description = (sc.description + f" ({stype})").strip()
                         sc.type = "Real"
                     algs.append(sc)
-                elif role == "discrete_value" and vi in self.always:
-                    sc.kind = "alg"
-                    if stype != "Real":
-                        sc.description = (sc.description + f" ({stype})").strip()
-                        sc.type = "Real"
-                    algs.append(sc)
-                    always_rows.append((s, self.always[vi], v))
+                    if vi in self.always:
+                        always_rows.append((s, self.always[vi], v))
                 elif role in ("discrete_real", "discrete_value"):
                     # a held state: der(v) = 0, changed only by its when-clauses
                     sc.kind = "state"
