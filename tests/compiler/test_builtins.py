@@ -153,3 +153,18 @@ def test_diagonal_and_subscripts_by_an_integer_parameter_array(fmu):
     md = read_model_description(str(path))
     seq = {v.name: v for v in md.modelVariables if v.name.startswith("seq[")}
     assert seq and all(v.variability == "constant" for v in seq.values()), seq
+
+
+def test_outer_product_and_skew(fmu):
+    """o = a b^T and skew(a) v = a x v for a = (1, 2, 3) t, against numpy."""
+    names = [f"o[{i},{j}]" for i in (1, 2, 3) for j in (1, 2)]
+    names += [f"s[{i},{j}]" for i in (1, 2, 3) for j in (1, 2, 3)]
+    res = _run(fmu("OuterProductAndSkew"), names)
+    for k, t in enumerate(res["time"]):
+        a = np.array([1.0, 2.0, 3.0]) * t
+        o = np.outer(a, [4.0, 5.0])
+        s = np.array([[res[f"s[{i},{j}]"][k] for j in (1, 2, 3)] for i in (1, 2, 3)])
+        assert np.allclose([[res[f"o[{i},{j}]"][k] for j in (1, 2)] for i in (1, 2, 3)], o,
+                           rtol=0, atol=1e-12)
+        v = np.array([0.3, -1.1, 2.0])
+        assert np.allclose(s @ v, np.cross(a, v), rtol=0, atol=1e-12)

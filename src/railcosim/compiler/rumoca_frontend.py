@@ -1389,6 +1389,15 @@ class Converter:
                 [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]],
                 dtype=object,
             )
+        if name == "outer_product":
+            a, b = (np.asarray(x, dtype=object).reshape(-1) for x in args)
+            return np.array([[x * y for y in b] for x in a], dtype=object)
+        if name == "skew":
+            x = np.asarray(args[0], dtype=object).reshape(-1)
+            if x.size != 3:
+                return self._refuse_node(f"skew() of a vector of size {x.size}", i)
+            return np.array([[0, -x[2], x[1]], [x[2], 0, -x[0]], [-x[1], x[0], 0]],
+                            dtype=object)
         if name == "diagonal":
             v = np.asarray(args[0], dtype=object).reshape(-1)
             out = np.empty((len(v), len(v)), dtype=object)

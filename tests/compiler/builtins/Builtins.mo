@@ -144,4 +144,10 @@ package Builtins "Built-in functions, enumerations, der(expr), a table-interpola
     z = sum(d[seq[k]]*x[k] for k in 1:3);
     w = seq[2]*time;
   end DiagonalAndIndexArray;
+  model OuterProductAndSkew "outerProduct(a, b) and skew(a) of a = (1, 2, 3) t"
+    Real a[3] = {1, 2, 3}*time;
+    Real b[2] = {4, 5};
+    Real o[3, 2] = outerProduct(a, b) "o[i, j] = a[i] b[j]";
+    Real s[3, 3] = skew(a) "s*v = cross(a, v)";
+  end OuterProductAndSkew;
 end Builtins;
