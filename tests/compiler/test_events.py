@@ -458,3 +458,21 @@ def test_event_clock_ticks_at_the_rising_edges_of_its_condition(fmu):
     assert np.array_equal(res["n"], n)
     xs = np.where(n > 0, tk[np.maximum(n - 1, 0)], 0.0)
     assert np.max(np.abs(res["xs"] - xs)) < 1e-9
+
+
+def test_a_pre_defined_boolean_does_not_latch_an_intermediate_event_state(fmu):
+    """At the rise of u at t = 0.021 the when-clause sets entryTime = time, so y = 0 and
+    fire stays false; before the update, y = 0.021 - 0.001 would make fire true for one
+    event-iteration pass, and off (through its own pre()) must not latch that: it turns
+    off (conducts) only at each firing 0.004 + k/50 and blocks again where s < 0, at
+    0.011 + k/50 (the MSL thyristor bridges fired at the natural commutation instead)."""
+    res = simulate_fmu(
+        str(fmu("ThyristorLatch")), stop_time=0.06, output_interval=1e-4,
+        relative_tolerance=1e-10, output=["off", "fire"],
+    )
+    t = res["time"]
+    phase = np.mod(t - 0.004, 0.02)
+    conducting = (t >= 0.004) & (phase < 0.007)
+    edges = np.concatenate([0.004 + 0.02 * np.arange(3), 0.011 + 0.02 * np.arange(3)])
+    away = np.min(np.abs(t[:, None] - edges[None, :]), axis=1) > 2e-4
+    assert np.array_equal(res["off"].astype(bool)[away], ~conducting[away])

@@ -511,6 +511,7 @@ def _event_function(fm: FlatModel, x, u, p, pc, t, sw, w_expr) -> ca.Function:
         ]
     )
     w = _vec([s.sym for s in fm.algebraics])
+    level_on = ca.SX.sym("level_on")
     x_new = [x[k] for k in range(x.numel())]
     fired = ca.SX(0)
     for r in fm.reinits:
@@ -526,14 +527,17 @@ def _event_function(fm: FlatModel, x, u, p, pc, t, sw, w_expr) -> ca.Function:
                 r = dataclasses.replace(r, value=value)
         now = ca.SX(r.condition)
         before = ca.substitute(now, sw, sw_pre) if sw.numel() else now
-        fire = now if r.level else ca.logic_and(now, ca.logic_not(before))
+        # level-triggered updates only in a call with level_on = 1: the runtime makes it
+        # once no edge-triggered clause fires (the when-updates of this instant applied
+        # and the relations settled), so they never latch an intermediate state
+        fire = now * level_on if r.level else ca.logic_and(now, ca.logic_not(before))
         x_new[r.state] = ca.if_else(fire, r.value, x_new[r.state])
         fired = fired + fire
     f = ca.Function(
         "rcs_event",
-        [x, u, p, pc, t, sw, sw_pre, w],
+        [x, u, p, pc, t, sw, sw_pre, w, level_on],
         [_vec(x_new), fired],
-        ["x", "u", "p", "pc", "t", "sw", "sw_pre", "w"],
+        ["x", "u", "p", "pc", "t", "sw", "sw_pre", "w", "level_on"],
         ["x_new", "fired"],
     )
     return f

@@ -320,4 +320,17 @@ package Events "when/reinit with state events located by the runtime"
     xs = sample(x, c);
     n = previous(n) + (if xs >= 0 then 1 else 0);
   end EventClock;
+  model ThyristorLatch "a Boolean through its own pre() reading a when-updated timer (MSL thyristor firing)"
+    Real s = sin(2*3.141592653589793*50*(time - 0.001)) "voltage, rises through 0 at 0.001 + k/50";
+    Boolean u = s > 0 "positive half-wave";
+    discrete Real entryTime(start = 0, fixed = true) "start of the half-wave";
+    Real y = if u then time - entryTime else 0 "time since the rise";
+    Boolean fire = y > 0.003 "firing pulse: 3 ms after the rise";
+    Boolean off(start = true, fixed = true) "thyristor blocking";
+  equation
+    when u then
+      entryTime = time;
+    end when;
+    off = s < 0 or pre(off) and not fire;
+  end ThyristorLatch;
 end Events;

@@ -784,7 +784,7 @@ static fmi2Status rcs_event_iteration(rcs_inst_t* I, double tb)
     double* v = d->v;
     int iter, i;
     for (iter = 0; iter < RCS_MAX_SW_PASSES; iter++) {
-        double fired = 0.0, tt = tb;
+        double fired = 0.0, tt = tb, level_on = 0.0;
         I->arg[0] = v + RCS_OFF_X;
         I->arg[1] = v + RCS_OFF_U;
         I->arg[2] = v + RCS_OFF_P;
@@ -793,13 +793,23 @@ static fmi2Status rcs_event_iteration(rcs_inst_t* I, double tb)
         I->arg[5] = d->sw;
         I->arg[6] = I->swp;
         I->arg[7] = v + RCS_OFF_W;
+        I->arg[8] = &level_on;
         I->res[0] = I->xb;
         I->res[1] = &fired;
         if (rcs_event(I->arg, I->res, I->iw, I->cw, 0) != 0) {
             RCS_ERR(I, "evaluation of the event actions (rcs_event) failed at t=%.17g", tb);
             return fmi2Error;
         }
-        if (fired == 0.0) return fmi2OK;
+        if (fired == 0.0) {
+            /* no edge-triggered clause fires any more: now the level-triggered updates
+             * (Booleans defined through their own pre()), from the settled state */
+            level_on = 1.0;
+            if (rcs_event(I->arg, I->res, I->iw, I->cw, 0) != 0) {
+                RCS_ERR(I, "evaluation of the event actions (rcs_event) failed at t=%.17g", tb);
+                return fmi2Error;
+            }
+            if (fired == 0.0) return fmi2OK;
+        }
         for (i = 0; i < RCS_NX; i++) {
             if (!isfinite(I->xb[i])) {
                 RCS_ERR(I, "reinit() made '%s' %s at t=%.17g", rcs_slot_name(RCS_OFF_X + i),
