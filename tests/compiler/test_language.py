@@ -184,3 +184,14 @@ def test_element_assignments_in_functions(tmp_path):
     expected = [x, 3 * x, 2 * x, 0 * x, x, 3 * x, 4 * x]
     for name, e in zip(names, expected, strict=True):
         assert np.max(np.abs(res[name] - e)) < 1e-8, name
+
+
+def test_if_expression_between_record_values(tmp_path):
+    """pairSum(if x < 0.5 then makePair(x) else makePair(2 x)) = 3 x below 0.5, else 6 x
+    (x = exp(-t) passes 0.5 at t = ln 2)."""
+    fmu = build_fmu("Language.RecordChoice", [LANGUAGE], tmp_path, frontend="rumoca").fmu
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.01, output=["a"])
+    x = np.exp(-res["time"])
+    away = np.abs(res["time"] - np.log(2)) > 0.011
+    expected = np.where(x < 0.5, 3 * x, 6 * x)
+    assert np.max(np.abs(res["a"] - expected)[away]) < 1e-8

@@ -678,9 +678,14 @@ class Converter:
         self.time = ca.SX.sym("time")
         self.varying.add("time")
 
-    @staticmethod
-    def _elements(v: Any) -> list[Any]:
-        return list(v.flat) if isinstance(v, np.ndarray) else [v]
+    def _elements(self, v: Any) -> list[Any]:
+        out = list(v.flat) if isinstance(v, np.ndarray) else [v]
+        for e in out:
+            if isinstance(e, _Record):
+                raise self.refuse(f"a record value of '{e.type_name}' used as a whole (an "
+                                  "equation, a binding or an array element; only its fields "
+                                  "can be used)", self.name)
+        return out
 
     # ------------------------------------------------------------------ expressions
     def ev(self, i: int, ctx: _Ctx | None = None) -> Any:
@@ -1014,6 +1019,13 @@ class Converter:
         return result
 
     def _if_else(self, c: Any, a: Any, b: Any) -> Any:
+        if isinstance(a, _Record) or isinstance(b, _Record):
+            if not (isinstance(a, _Record) and isinstance(b, _Record)
+                    and a.type_name == b.type_name and len(a.fields) == len(b.fields)):
+                raise self.refuse("an if-expression choosing between a record and another "
+                                  "value", self.name)
+            return _Record(a.type_name, tuple(self._if_else(c, fa, fb)
+                                              for fa, fb in zip(a.fields, b.fields, strict=True)))
         if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
             A = a if isinstance(a, np.ndarray) else _obj(a)
             B = b if isinstance(b, np.ndarray) else _obj(b)

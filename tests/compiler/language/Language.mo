@@ -166,6 +166,13 @@ package Language "Test models: language constructs, supported or refused"
   algorithm
     s := p.a + p.b;
   end pairSum;
+  model RecordChoice "an if-expression between two record values, read by field"
+    Real x(start = 1, fixed = true) "x = exp(-t)";
+    Real a "makePair(x).a below 0.5, else makePair(2 x).a";
+  equation
+    der(x) = -x;
+    a = pairSum(if x < 0.5 then makePair(x) else makePair(2*x));
+  end RecordChoice;
   model RecordValues "record values from functions: field access, record inputs, record equations"
     parameter Pair k(a = 1, b = 2);
     Real x(start = 1, fixed = true) "x = exp(-k.a t)";
