@@ -125,3 +125,14 @@ def test_sparse_block_pivots_for_stability_against_lapack():
         x = np.array(f(ak[np.nonzero(a0)], bk)).ravel()
         ref = np.linalg.solve(ak, bk)
         assert np.max(np.abs(x - ref)) < 1e-10 * np.max(np.abs(ref))
+
+
+def test_a_block_singular_only_at_the_start_values_is_not_refused(tmp_path):
+    """The matrix [[x, x], [1, 2]] depends on x: singular at its start value 0, regular
+    along the solution x = 1 + t (a + b = 3, a + 2 b = 4: a = 2, b = 1). Refusing it
+    refused valid models (MSL FluidHeatFlow with a flow of 0 at the start)."""
+    fmu = build_fmu("Linear.SingularOnlyAtStart", [LINEAR], tmp_path, frontend="rumoca",
+                    use_cache=False).fmu
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.1, output=["x", "a", "b"])
+    assert np.max(np.abs(res["x"] - (1 + res["time"]))) < 1e-9
+    assert np.max(np.abs(res["a"] - 2)) < 1e-9 and np.max(np.abs(res["b"] - 1)) < 1e-9

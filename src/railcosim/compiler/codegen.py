@@ -238,8 +238,9 @@ class _BlockScaling:
     passes). A block whose equilibrated matrix has a smallest singular value below 1e-12
     of the largest is singular: it matches structurally (each equation has its own
     unknown) but its equations are linearly dependent, and any solution would violate
-    some of them; it is refused. Blocks whose matrix depends on event switches or table
-    lookups, or is not finite at the start values, are solved unscaled.
+    some of them; when the matrix depends on parameters only, it is refused. Blocks whose
+    matrix depends on event switches or table lookups, is not finite at the start values,
+    or is singular only there (it depends on variables), are solved unscaled.
     """
 
     def __init__(self, fm, names: list[str], point: dict[int, float]) -> None:
@@ -266,7 +267,12 @@ class _BlockScaling:
             a, c = a / cs[None, :], c / cs
         sv = np.linalg.svd(a, compute_uv=False)
         if sv[-1] <= 1e-12 * sv[0]:
-            self._refuse(sv, equations, variables)
+            fixed = {s.sym.element_hash() for s in (*self.fm.parameters, *self.fm.calculated)}
+            if all(v.element_hash() in fixed for v in syms):
+                self._refuse(sv, equations, variables)  # singular for every state
+            # singular only at the start values (e.g. a flow of 0 at the start in the MSL
+            # FluidHeatFlow examples): it may be regular during the simulation
+            return None
         return r, c, a0
 
     def _refuse(self, sv: np.ndarray, equations: list[int], variables: list[int]) -> None:

@@ -529,8 +529,13 @@ class Converter:
         # ...` in an equation): the comparison node with the event's source span. They are
         # event switches too, so that the value before the instant is the left limit
         # (sample() at a coincident clock tick) and the integrator stops at the instant.
+        # Only instants (`time >= 0.5`: the comparison is with a constant). A deadline
+        # (`time < T_start + T_rising` with a discrete T_start, the MSL Trapezoid) stays a
+        # comparison evaluated directly: as a switch it would be frozen at its start-point
+        # value while the initialization determines T_start (MSL OpAmps examples failed
+        # to initialize).
         spans = {json.dumps(ev.get("provenance", {}).get("span"), sort_keys=True)
-                 for ev in st.get("time_events", []) if isinstance(ev, dict)}
+                 for ev in st.get("time_events", []) if isinstance(ev, dict) and "instant" in ev}
         self.time_event_nodes = {
             i for i, node in enumerate(self.nodes)
             if "binary" in node and node["binary"].get("operator") in RELATION_OPS

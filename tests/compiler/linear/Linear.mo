@@ -48,4 +48,15 @@ package Linear "Test models: linear equation blocks"
     x + y = sin(time);
     2 * x + 2 * y = 2 * sin(time);
   end Dependent;
+  model SingularOnlyAtStart "a block whose matrix [[x, x], [1, 2]] is singular at the start value x = 0 only"
+    Real x(start = 0) "x = 1 + t: the initial equation moves it away from its start value";
+    Real a "2";
+    Real b "1";
+  initial equation
+    x = 1;
+  equation
+    der(x) = 1;
+    x*a + x*b = 3*x;
+    a + 2*b = 4;
+  end SingularOnlyAtStart;
 end Linear;
