@@ -810,6 +810,7 @@ def write_sources(
         _c_array("double", "rcs_p_start", [_c_double(v) for v in p_start]),
         _c_array("double", "rcs_x_nominal", [_c_double(s.nominal or 1.0) for s in L.states]),
         f"#define RCS_NEV {len(fm.reinits)}",
+        f"#define RCS_NLEVEL {sum(1 for r in fm.reinits if r.level)}",
         _c_array(
             "int",
             "rcs_zc_init_edge",

@@ -473,6 +473,20 @@ def _array_of(vals: list[Any]) -> np.ndarray:
     return arr
 
 
+#: an equation of a clock partition: its residual rows, the new-value symbols it reads by
+#: (variable, element), its place and its text
+_PartitionEq = tuple[list[Any], dict[tuple[int, int], Any], str, str]
+
+
+def _solve_for(r: Any, x: Any) -> Any:
+    """The solution of ``0 = r`` for the symbol ``x`` if ``r`` is linear in it with a
+    nonzero slope, else None."""
+    slope = ca.jacobian(r, x)
+    if ca.depends_on(slope, x) or (slope.is_constant() and float(slope) == 0.0):
+        return None
+    return ca.substitute(x - r / slope, x, ca.SX(0))
+
+
 def _is_num(v: Any) -> bool:
     return isinstance(v, (bool, int, float, np.integer, np.floating, np.bool_))
 
@@ -560,11 +574,15 @@ class Converter:
         self.new_values: dict[int, Any] | None = None
         self.lookups = Lookups(model_name)
         self.lookup_fn: dict[int, bool] = {}
-        # assert statements of the functions called: (condition, text, message, level);
-        # None while evaluating a part whose asserts cannot be checked as continuous
-        # conditions (reinit and when values, initial equations): see _function_assert
+        # assert statements of the functions called: (condition, text, message, level)
         self.fn_asserts: list[tuple[Any, str, str, int]] = []
+        # the part being evaluated when its function asserts cannot be checked as
+        # continuous conditions (reinit and when values, initial equations), else None
         self.fn_assert_barrier: str | None = None
+        # clock partitions: one new(v) symbol (array) per clocked variable, shared by all
+        # their equations; clock-transfer node -> (placeholder(s), source, clock, name)
+        self.tick_values: dict[int, Any] = {}
+        self.transfers: dict[int, tuple[Any, int, int, str]] = {}
 
     # ------------------------------------------------------------------ places
     def line(self, span: dict | None) -> str:
@@ -1083,9 +1101,9 @@ class Converter:
         return sw_sym
 
     def _clock_rational(self, c: int) -> tuple[int, int, int, int] | None:
-        """(period num, den, phase num, den) of clock ``c`` if it is periodic with an
-        absolute anchor (rumoca resolves subSample/superSample/shiftSample of such clocks
-        to these)."""
+        """(period num, den, phase num, den) of clock ``c`` if it is periodic, anchored at
+        time 0 or at the start of the simulation (rumoca resolves subSample, superSample
+        and shiftSample of such clocks to these), else None."""
         kind = self.st["clocks"][c].get("kind", {})
         per = kind.get("periodic") if isinstance(kind, dict) else None
         if not per or per.get("anchor") not in ("absolute", "simulation_start") \
@@ -1106,24 +1124,22 @@ class Converter:
         ``k := k + 1`` at each tick (tick times without accumulated rounding)."""
         if c in self.clock_switch:
             return self.clock_switch[c]
-        kind = self.st["clocks"][c].get("kind", {})
+        clock = self.st["clocks"][c]
+        kind = clock.get("kind", {})
+        where = self.line((clock.get("provenance") or {}).get("span"))
         if isinstance(kind, dict) and isinstance(kind.get("triggered"), int):
             # an event clock Clock(b): ticks where the Boolean b (defined by relations)
             # becomes true; its partition's updates fire on that edge
             sw = self._event_cond(kind["triggered"])
             if _is_num(sw):
-                raise self.refuse("an event clock with a constant condition",
-                                  self.line((self.st["clocks"][c].get("provenance") or {})
-                                            .get("span")))
+                raise self.refuse("an event clock with a constant condition", where)
             self.clock_switch[c] = sw
             return sw
-        lattice = self._clock_lattice(c)
-        if lattice is None:
-            kind = self.st["clocks"][c].get("kind", {})
-            raise self.refuse(f"clock {json.dumps(kind)[:60]} (only periodic clocks)",
-                              self.line((self.st["clocks"][c].get("provenance") or {})
-                                        .get("span")))
-        period, phase = lattice
+        rational = self._clock_rational(c)
+        if rational is None:
+            raise self.refuse(f"clock {json.dumps(kind)[:60]} (only periodic clocks)", where)
+        pn, pd, fn, fd = rational
+        period, phase = pn / pd, fn / fd
         name = f"_sample{c + 1}_count"
         count = ca.SX.sym(name)
         sc = Scalar(name, "state", sym=count, start=0.0, fixed=True, protected=True,
@@ -1133,10 +1149,8 @@ class Converter:
         # t_k = (phase + k*period) as one rounded division of exact integers, so that the
         # ticks of clocks with equal rational tick times are equal to the bit (subSample:
         # 3*(1/10) != 1*(3/10) in floating point)
-        pn, pd, fn, fd = self._clock_rational(c)  # type: ignore[misc]
         tick_time = (fn * pd + count * (pn * fd)) / (fd * pd)
-        kind = self.st["clocks"][c]["kind"]["periodic"]
-        if kind.get("anchor") == "simulation_start":
+        if kind["periodic"].get("anchor") == "simulation_start":
             # sample(t0 + phase, period) with t0 the start time (MSL Blocks.Math.Mean): a
             # held origin determined at initialization by origin = time
             oname = f"_sample{c + 1}_origin"
@@ -1620,19 +1634,7 @@ class Converter:
                 texts.extend([text] * len(vals))
             elif "structured" in op:
                 s = op["structured"]
-                dom = s["domain"]
-                chain = []
-                d: int | None = dom
-                while d is not None:
-                    chain.append(d)
-                    d = self.domains[d].get("parent")
-                chain.reverse()
-                combos = itertools.product(*[self._binder_values(d) for d in chain])
-                for combo in combos:
-                    ctx = _Ctx(events=True)
-                    for d, values in zip(chain, combo, strict=True):
-                        for ordinal, value in enumerate(values):
-                            ctx.binders[(d, ordinal)] = value
+                for ctx in self._binder_contexts(s["domain"]):
                     for body in s["bodies"]:
                         val = self.ev(body, ctx)
                         view = s.get("scalar_view", "BinderSubstitution")
@@ -1653,6 +1655,22 @@ class Converter:
                 raise self.refuse(f"equation of kind '{kind}'", self.name)
         return rows, texts
 
+    def _binder_contexts(self, domain: int) -> Iterator[_Ctx]:
+        """A for-equation context (relations are event switches) for every combination of
+        the iterator values of ``domain`` and its enclosing domains, outermost first."""
+        chain: list[int] = []
+        d: int | None = domain
+        while d is not None:
+            chain.append(d)
+            d = self.domains[d].get("parent")
+        chain.reverse()
+        for combo in itertools.product(*[self._binder_values(d) for d in chain]):
+            ctx = _Ctx(events=True)
+            for d, values in zip(chain, combo, strict=True):
+                for ordinal, value in enumerate(values):
+                    ctx.binders[(d, ordinal)] = value
+            yield ctx
+
     def _array_rows(self, vi: int, node: int, domain: int) -> tuple[list[Any], list[str]]:
         """``v[i] = expr(i)`` for every value of the domain's binders (an Integer/Boolean
         array defined by a for-equation): one row per element."""
@@ -1661,18 +1679,8 @@ class Converter:
         if not isinstance(sym, np.ndarray):
             raise self.refuse(f"a for-equation defining the scalar '{v['name']}'",
                               self.where_var(v))
-        chain: list[int] = []
-        d: int | None = domain
-        while d is not None:
-            chain.append(d)
-            d = self.domains[d].get("parent")
-        chain.reverse()
         rows, texts, seen = [], [], set()
-        for combo in itertools.product(*[self._binder_values(d) for d in chain]):
-            ctx = _Ctx(events=True)
-            for d, values in zip(chain, combo, strict=True):
-                for ordinal, value in enumerate(values):
-                    ctx.binders[(d, ordinal)] = value
+        for ctx in self._binder_contexts(domain):
             idx = tuple(int(b) - 1 for b in ctx.binders.values())
             if len(idx) != sym.ndim or any(not 0 <= k < n for k, n in zip(idx, sym.shape,
                                                                            strict=True)):
@@ -2062,7 +2070,7 @@ class Converter:
         """when-equations of discrete variables as updates of their held states."""
         out: list[Reinit] = []
         index = {s.name: k for k, s in enumerate(states)}
-        partitions: dict[int, list[tuple[Any, dict[int, Any], str, str]]] = {}
+        partitions: dict[int, list[_PartitionEq]] = {}  # clock -> its equations
         for eq in self.st["discrete_real_equations"]:
             where = self.where_node(eq["residual"])
             if (eq.get("activation") == "always" and self.clock_of) or \
@@ -2082,10 +2090,9 @@ class Converter:
             if len(new) != 1:
                 raise self.refuse("a when-equation that is not 'v = expression'", where)
             (vi, tgt), = new.items()
-            slope = ca.jacobian(r, tgt)
-            if ca.depends_on(slope, tgt) or (slope.is_constant() and float(slope) == 0.0):
+            value = _solve_for(r, tgt)
+            if value is None:
                 raise self.refuse("a when-equation that is not 'v = expression'", where)
-            value = ca.substitute(tgt - r / slope, tgt, ca.SX(0))  # r is linear in tgt
             text = f"when ... then {self._eq_text(eq['residual'])}"
             out.append(Reinit(index[self.sym[vi].name()], ca.SX(cond), value, text))
         for vi, node in self.clocked_values.items():
@@ -2158,8 +2165,7 @@ class Converter:
         # the value of each target after the event, in terms of the new values of others
         after: dict[int, Any] = {}
         for vi, cond, value, _, _ in clauses:  # lowest priority first
-            fire = ca.logic_and(cond, ca.logic_not(ca.SX(self._pre_of(cond))))
-            after[vi] = ca.if_else(fire, value, after.get(vi, ca.SX(self.sym[vi])))
+            after[vi] = ca.if_else(self._fires(cond), value, after.get(vi, ca.SX(self.sym[vi])))
         # discrete variables no when-equation here assigns: their value after the event if
         # a clock partition sets them, else the value before the event
         rest = [key for key in self._elements_of(news) if key[0] not in after]
@@ -2274,6 +2280,24 @@ class Converter:
     def _held(self, key: tuple[int, int]) -> Any:
         return ca.SX(self._elements(self.sym[key[0]])[key[1]])
 
+    @contextmanager
+    def _tick_evaluation(self) -> Iterator[None]:
+        """Evaluate as an equation of a clock partition: clocked variables as their values
+        after the tick (``self.tick_values``), previous(v) as the held value."""
+        self.new_values = self.tick_values
+        self.in_partition = True
+        try:
+            yield
+        finally:
+            self.new_values = None
+            self.in_partition = False
+
+    def _fires(self, cond: Any) -> Any:
+        """True at the event where ``cond`` (of switches) becomes true: the firing of a
+        when-clause or a clock tick, as rcs_event decides it."""
+        cond = ca.SX(cond)
+        return ca.logic_and(cond, ca.logic_not(ca.SX(self._pre_of(cond))))
+
     def _partition_equation(self, node: int, where: str, target: int | None = None
                             ) -> tuple[int, list[Any], dict[tuple[int, int], Any]]:
         """An equation of a clock partition (``y = previous(y) + T*u``, ``u = sample(x, c)``):
@@ -2282,20 +2306,14 @@ class Converter:
         ``node`` is the residual, or with ``target`` the value of ``target = value``; an
         array equation gives one residual per element. Keys of ``new`` are (variable,
         element)."""
-        # one new(v) symbol per clocked variable, shared by all equations of the partitions
-        self.new_values = self.__dict__.setdefault("_tick_values", {})
-        self.in_partition = True
-        try:
+        with self._tick_evaluation():
             r = self._update_value(node, arrays=True)
             if target is not None:
                 r = self._new_value_sym(target) - r
-            # the left limit at the tick (relations before the event)
-            rows = [ca.SX(self._pre_of(ca.SX(e))) for e in self._elements(r)]
-            new = {key: sym for key, sym in self._elements_of(self.new_values).items()
-                   if any(ca.depends_on(row, sym) for row in rows)}
-        finally:
-            self.new_values = None
-            self.in_partition = False
+        # the left limit at the tick (relations before the event)
+        rows = [ca.SX(self._pre_of(ca.SX(e))) for e in self._elements(r)]
+        new = {key: sym for key, sym in self._elements_of(self.tick_values).items()
+               if any(ca.depends_on(row, sym) for row in rows)}
         clocks = {self.clock_of.get(key[0]) for key in new}
         if None in clocks or not new:
             names = sorted({self.variables[key[0]]["name"] for key in new
@@ -2320,7 +2338,7 @@ class Converter:
         if k not in ("sub_sample", "super_sample", "shift_sample"):
             # backSample: before u's first tick the value is y's start value, not u's
             return self._refuse_node(f"{what}()", i)
-        transfers = self.__dict__.setdefault("_transfers", {})
+        transfers = self.transfers
         if i not in transfers:
             shape = np.shape(self.ev(body["source"], _Ctx()))  # a vector signal: one each
             name = f"_transfer{len(transfers) + 1}"
@@ -2333,13 +2351,13 @@ class Converter:
             transfers[i] = (ph, body["source"], int(body["source_clock"]), what)
         return transfers[i][0]
 
-    def _clock_partitions(self, partitions: dict[int, list[tuple[Any, dict[int, Any], str, str]]],
+    def _clock_partitions(self, partitions: dict[int, list[_PartitionEq]],
                           index: dict[str, int]) -> list[Reinit]:
         """Solve the clock partitions, each after those it reads through subSample,
         superSample or shiftSample. Such a value is the source variable's new value when
         the source clock ticks at the same instant (subSample: always; superSample: at
         every factor-th tick) and its held value otherwise."""
-        transfers: dict[int, tuple[Any, int, int, str]] = self.__dict__.get("_transfers", {})
+        transfers = self.transfers
         solved: dict[int, dict[tuple[int, int], Any]] = {}
         out: list[Reinit] = []
         remaining = dict(partitions)
@@ -2370,8 +2388,7 @@ class Converter:
             solved[clock] = solution
             out.extend(reinits)
             # the value after an event, for when-equations that read a clocked variable
-            tick = ca.SX(self._clock_switch(clock))
-            fires = ca.logic_and(tick, ca.logic_not(ca.SX(self._pre_of(tick))))
+            fires = self._fires(self._clock_switch(clock))
             for key, value in solution.items():
                 self.after_event[key] = ca.if_else(fires, value, self._held(key))
         return out
@@ -2380,16 +2397,10 @@ class Converter:
                         what: str) -> Any:
         """The value that a clock transfer reads from partition ``src``: new if ``src``
         ticks at this event, else held (elementwise for a vector)."""
-        self.new_values = self.__dict__.setdefault("_tick_values", {})
-        self.in_partition = True
-        try:
+        with self._tick_evaluation():
             value = self._update_value(node, arrays=True)
-        finally:
-            self.new_values = None
-            self.in_partition = False
-        tick = ca.SX(self._clock_switch(src))
-        fires = ca.logic_and(tick, ca.logic_not(ca.SX(self._pre_of(tick))))
-        allnew = self._elements_of(self.__dict__["_tick_values"])
+        fires = self._fires(self._clock_switch(src))
+        allnew = self._elements_of(self.tick_values)
 
         def one(e: Any) -> Any:
             expr = ca.SX(e)
@@ -2410,7 +2421,7 @@ class Converter:
             return np.vectorize(one, otypes=[object])(value)
         return one(value)
 
-    def _partition_updates(self, clock: int, eqs: list[tuple[Any, dict[int, Any], str, str]],
+    def _partition_updates(self, clock: int, eqs: list[_PartitionEq],
                            index: dict[str, int]
                            ) -> tuple[list[Reinit], dict[tuple[int, int], Any]]:
         """The equations of one clock partition, solved at each tick: every equation must
@@ -2437,11 +2448,11 @@ class Converter:
                     continue
                 (vi,) = open_
                 tgt = syms[vi]
-                slope = ca.jacobian(r, tgt)
-                if ca.depends_on(slope, tgt) or (slope.is_constant() and float(slope) == 0.0):
+                value = _solve_for(r, tgt)
+                if value is None:
                     raise self.refuse(f"a clocked equation that is not explicit in "
                                       f"'{self._element_name(vi)}'", where)
-                solved[vi] = ca.substitute(tgt - r / slope, tgt, ca.SX(0))
+                solved[vi] = value
                 texts[vi] = text
                 rest = []
                 for r2, w2, t2 in pending[:k] + pending[k + 1:]:

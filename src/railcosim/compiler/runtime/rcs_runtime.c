@@ -63,6 +63,9 @@
 #ifndef RCS_NEV
 #define RCS_NEV 0 /* when-clauses with reinit() (rcs_event) */
 #endif
+#ifndef RCS_NLEVEL
+#define RCS_NLEVEL 0 /* of those, level-triggered updates (Booleans through their own pre()) */
+#endif
 #define RCS_NG1 RCS_N1(RCS_NG)
 #define RCS_NV1 RCS_N1(RCS_NV)
 /* directional-derivative workspace: seeds of x and u, then d(dx), d(w) */
@@ -626,9 +629,12 @@ static fmi2Status rcs_initialize(rcs_inst_t* I)
      * before initialization, so their clauses fire now; all others as they are.  The
      * level-triggered updates (Booleans defined through their own pre()) settle here. */
     {
-        int k;
-        for (k = 0; k < RCS_NZ; k++) I->swp[k] = rcs_zc_init_edge[k] ? 0.0 : d->sw[k];
-        if (rcs_event_iteration(I, t) != fmi2OK) return fmi2Error;
+        int k, any = RCS_NLEVEL > 0;
+        for (k = 0; k < RCS_NZ; k++) {
+            I->swp[k] = rcs_zc_init_edge[k] ? 0.0 : d->sw[k];
+            any |= rcs_zc_init_edge[k];
+        }
+        if (any && rcs_event_iteration(I, t) != fmi2OK) return fmi2Error;
     }
 #endif
 
@@ -803,6 +809,7 @@ static fmi2Status rcs_event_iteration(rcs_inst_t* I, double tb)
         if (fired == 0.0) {
             /* no edge-triggered clause fires any more: now the level-triggered updates
              * (Booleans defined through their own pre()), from the settled state */
+            if (RCS_NLEVEL == 0) return fmi2OK;
             level_on = 1.0;
             if (rcs_event(I->arg, I->res, I->iw, I->cw, 0) != 0) {
                 RCS_ERR(I, "evaluation of the event actions (rcs_event) failed at t=%.17g", tb);
