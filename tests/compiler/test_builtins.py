@@ -119,13 +119,21 @@ def test_record_component(fmu):
     assert np.max(np.abs(res["x"] - np.exp(-2 * res["time"]))) < 1e-8
 
 
-def test_multi_output_function_call_is_refused(tmp_path):
-    with pytest.raises(UnsupportedModelicaError) as err:
-        build_fmu("Builtins.MultiOutput", [BUILTINS], tmp_path, frontend="rumoca",
-                  use_cache=False)
-    msg = str(err.value)
-    assert "Builtins.mo:" in msg and "multi-output function 'twoOutputs'" in msg
-    assert "\n" not in msg
+def test_multi_output_function_calls(tmp_path):
+    """(a, b) = f(x) and its other forms against closed forms (x = exp(-t)); the function
+    body is evaluated once per call, whichever outputs are read."""
+    fmu = build_fmu("Builtins.MultiOutput", [BUILTINS], tmp_path, frontend="rumoca").fmu
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.1, output=["x", "a", "b"])
+    x = np.exp(-res["time"])
+    assert np.max(np.abs(res["x"] - x)) < 1e-8
+    assert np.max(np.abs(res["a"] - 2 * x)) < 2e-8
+    assert np.max(np.abs(res["b"] - 3 * x)) < 3e-8
+    fmu = build_fmu("Builtins.MultiOutputForms", [BUILTINS], tmp_path, frontend="rumoca").fmu
+    names = ["b", "s", "d[1]", "d[2]", "y"]
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.1, output=names)
+    x = np.exp(-res["time"])
+    for name, k in zip(names, [3, 7, 4, 1, 5], strict=True):
+        assert np.max(np.abs(res[name] - k * x)) < 1e-7, name
 
 
 def test_string_constant_beside_a_parameter_subscript(tmp_path):

@@ -533,7 +533,7 @@ class Converter:
         self.variables = st["variables"]
         self.functions = st["functions"]
         self.domains = st["domains"]
-        self.memo: dict[int, Any] = {}
+        self.memo: dict[int | tuple[str, int], Any] = {}
         self.relation_of_node = {
             r["relation"]["expression"]: k
             for k, r in enumerate(st["relations"])
@@ -1454,6 +1454,36 @@ class Converter:
 
     # functions ---------------------------------------------------------------
     def _call(self, i: int, body: dict, ctx: _Ctx | None) -> Any:
+        """Output ``body["output"]`` of a function call. The outputs of one call
+        ``(a, b) = f(u)`` are nodes of their own: the first holds the arguments, the others
+        name it as their ``owner``; the function body is evaluated once per call (memoized
+        outside for-equations and function bodies)."""
+        owner = body.get("owner", i)
+        name = self.functions[body["function"]]["name"]
+        if owner is None or owner == i:
+            out = self._call_outputs(i, body, ctx)[body["output"]]
+        else:
+            (kind, obody), = self.nodes[owner].items()
+            if kind != "call" or obody.get("function") != body["function"]:
+                return self._refuse_node(f"an output of a call of '{name}' whose call node "
+                                         "is not a call of that function", i)
+            out = self._call_outputs(owner, obody, ctx)[body["output"]]
+        if out is None:
+            return self._refuse_node(f"function '{name}' leaving an output unassigned", i)
+        return out
+
+    def _call_outputs(self, i: int, body: dict, ctx: _Ctx | None) -> list[Any]:
+        """The outputs of the call at node ``i``; an output the body leaves unassigned is
+        refused where it is read."""
+        key = ("outputs", i)
+        if ctx is None and key in self.memo:
+            return self.memo[key]
+        outs = self._evaluate_call(i, body, ctx)
+        if ctx is None:
+            self.memo[key] = outs
+        return outs
+
+    def _evaluate_call(self, i: int, body: dict, ctx: _Ctx | None) -> list[Any]:
         fi = body["function"]
         fn = self.functions[fi]
         if fn.get("external") is not None:
@@ -1462,11 +1492,7 @@ class Converter:
         if fi not in self.lookup_fn:
             self.lookup_fn[fi] = is_lookup_function(self.dae, fn)
         if self.lookup_fn[fi] and not all(_is_num(a) for a in args[:2] + args[3:]):
-            return self._lookup_call(fn, args, i)
-        if not args and fn["parameters"] and len(fn["outputs"]) > 1:
-            return self._refuse_node(
-                f"a call of the multi-output function '{fn['name']}' ((a, b) = f(...))", i
-            )
+            return [self._lookup_call(fn, args, i)]
         if len(args) != len(fn["parameters"]):
             return self._refuse_node(
                 f"call of '{fn['name']}' with {len(args)} of {len(fn['parameters'])} inputs", i
@@ -1483,10 +1509,7 @@ class Converter:
             return self._refuse_node(
                 f"function '{fn['name']}' reading a variable before assigning it", i
             )
-        out = fctx.fvalues[body["output"]]
-        if out is None:
-            return self._refuse_node(f"function '{fn['name']}' leaving an output unassigned", i)
-        return out
+        return fctx.fvalues[: len(fn["outputs"])]
 
     def _lookup_call(self, fn: dict, args: list[Any], i: int) -> Any:
         """A call of a function annotated __RailCoSim_uniformBSpline: an O(1) lookup."""

@@ -111,13 +111,44 @@ package Builtins "Built-in functions, enumerations, der(expr), a table-interpola
     a := 2*x;
     b := 3*x;
   end twoOutputs;
-  model MultiOutput "(a, b) = f(x): refused"
+  model MultiOutput "(a, b) = f(x), x' = -a + b - 2 x = -x: x = exp(-t), a = 2 x, b = 3 x"
     Real a, b;
     Real x(start = 1, fixed = true);
   equation
     (a, b) = twoOutputs(x);
     der(x) = -a + b - 2*x;
   end MultiOutput;
+  function sumAndSpread "(s, d) of a vector: an array output beside a scalar one"
+    input Real v[:];
+    output Real s;
+    output Real d[2];
+  algorithm
+    s := sum(v);
+    d := {max(v), min(v)};
+  end sumAndSpread;
+  function viaTwoOutputs "(p, q) := twoOutputs(u) inside a function: 2 u + 3 u"
+    input Real u;
+    output Real y;
+  protected
+    Real p;
+    Real q;
+  algorithm
+    (p, q) := twoOutputs(u);
+    y := p + q;
+  end viaTwoOutputs;
+  model MultiOutputForms "an array output, a call in a function (rumoca 0.10.2 cannot flatten (, b) = f(x))"
+    Real x(start = 1, fixed = true) "x = exp(-t)";
+    Real a "2 x";
+    Real b "3 x";
+    Real s "x + 2 x + 4 x = 7 x";
+    Real d[2] "{4 x, x}";
+    Real y "5 x";
+  equation
+    der(x) = -x;
+    (a, b) = twoOutputs(x);
+    (s, d) = sumAndSpread({x, 2*x, 4*x});
+    y = viaTwoOutputs(x);
+  end MultiOutputForms;
 
   model ModOfTime "mod() of a time-varying argument: refused"
     output Real y = mod(5*time - 2, 1.5);
