@@ -476,3 +476,18 @@ def test_a_pre_defined_boolean_does_not_latch_an_intermediate_event_state(fmu):
     edges = np.concatenate([0.004 + 0.02 * np.arange(3), 0.011 + 0.02 * np.arange(3)])
     away = np.min(np.abs(t[:, None] - edges[None, :]), axis=1) > 2e-4
     assert np.array_equal(res["off"].astype(bool)[away], ~conducting[away])
+
+
+def test_initial_as_a_value_is_true_only_while_initializing(fmu):
+    """``if initial() then 5 else 2`` feeds the initial equation x = y (x(0) = 5) and is 2
+    from the end of the initialization on; a Boolean set through initial() and its own
+    pre() keeps its value; one that reads initial() alone is false after. When-clauses are
+    not active during the initialization (Modelica 3.6, 8.6): atStart's rise there fires
+    nothing, its fall at the end of the initialization is an event where ``when not
+    atStart`` fires once."""
+    res = simulate_fmu(str(fmu("InitialValue")), stop_time=1.0, output_interval=0.1,
+                       output=["x", "y", "started", "atStart", "n", "m"])
+    assert np.max(np.abs(res["x"] - 5 * np.exp(-res["time"]))) < 1e-7
+    assert np.all(res["y"] == 2)
+    assert np.all(res["started"]) and not np.any(res["atStart"])
+    assert np.all(res["n"] == 0) and np.all(res["m"] == 1)

@@ -816,6 +816,12 @@ def write_sources(
             "rcs_zc_init_edge",
             [str(int(getattr(r, "initial_edge", False))) for r in gen.relations],
         ),
+        f"#define RCS_NPHASE {sum(1 for r in gen.relations if getattr(r, 'initial_phase', False))}",
+        _c_array(
+            "int",
+            "rcs_zc_phase",
+            [str(int(getattr(r, "initial_phase", False))) for r in gen.relations],
+        ),
         _c_array("char* const", "rcs_ev_text", [_c_string(r.text) for r in fm.reinits]),
         f"#define RCS_NA {len(fm.asserts)}",
         _c_array("int", "rcs_assert_slot", [str(L.slot_of(a.variable)) for a in fm.asserts]),

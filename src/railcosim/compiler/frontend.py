@@ -65,6 +65,9 @@ class Relation:
     indicator: str  # name of the algebraic variable holding lhs - rhs
     switch: str  # name of the switch input
     initial_edge: bool = False  # false before initialization (sample(): ticks at its start)
+    #: initial() as a value: the runtime holds the indicator at +1 before and during
+    #: initialization and at -1 after it (its switch flips in an event at the start time)
+    initial_phase: bool = False
 
 
 @dataclass

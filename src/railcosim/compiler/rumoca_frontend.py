@@ -828,6 +828,9 @@ class Converter:
                     f"edge/change/pre of '{name}' in a when-condition ('{name}' depends on "
                     f"{', '.join(sorted(other))} other than through relations)", i)
             return self._pre_of(value) if ck == "pre_discrete_value" else value
+        if ck == "condition" and isinstance(cv, int) and (
+                self.st["conditions"][cv]["node"] == "initial"):
+            return self._initial_value()
         if ck == "condition" and isinstance(cv, int) and self.in_equations:
             node = self.st["conditions"][cv]["node"]
             if isinstance(node, dict) and next(iter(node)) in ("clock", "relation"):
@@ -1081,7 +1084,8 @@ class Converter:
         self.switch_of_text[key] = sw_sym
         return sw_sym
 
-    def _new_switch(self, text: str, diff: Any, op: str, initial_edge: bool = False) -> Any:
+    def _new_switch(self, text: str, diff: Any, op: str, initial_edge: bool = False,
+                    initial_phase: bool = False) -> Any:
         """An event switch for ``diff <op> 0`` with its indicator variable and equation."""
         k = len(self.relations) + 1
         ind, sw = f"_zc{k}", f"_sw{k}"
@@ -1096,9 +1100,21 @@ class Converter:
         )
         self.indicator_rows.append(ind_sym - diff)
         self.relations.append(
-            Relation(text, RELATIONS[RELATION_OPS[op]], ind, sw, initial_edge=initial_edge)
+            Relation(text, RELATIONS[RELATION_OPS[op]], ind, sw, initial_edge=initial_edge,
+                     initial_phase=initial_phase)
         )
         return sw_sym
+
+    def _initial_value(self) -> Any:
+        """``initial()`` read as a value (``if initial() then ...``, ``b = ... or
+        initial()``): true while the model initializes, false after. An event switch whose
+        indicator the runtime sets (see ``Relation.initial_phase``); the end of the
+        initialization is an event at the start time, where Booleans that read it are
+        updated."""
+        if "initial_value" not in self.clock_switch:
+            self.clock_switch["initial_value"] = self._new_switch(
+                "initial()", ca.SX(1.0), "greater", initial_phase=True)
+        return self.clock_switch["initial_value"]
 
     def _clock_rational(self, c: int) -> tuple[int, int, int, int] | None:
         """(period num, den, phase num, den) of clock ``c`` if it is periodic, anchored at

@@ -333,4 +333,23 @@ package Events "when/reinit with state events located by the runtime"
     end when;
     off = s < 0 or pre(off) and not fire;
   end ThyristorLatch;
+  model InitialValue "initial() as a value: true while the model initializes, false after"
+    Real x(fixed = false) "x(0) = y during initialization = 5: x = 5 exp(-t)";
+    Real y = if initial() then 5 else 2 "5 while initializing, 2 after";
+    Boolean started(start = false, fixed = true) "set while initializing, held after";
+    Boolean atStart = initial() and x > 1 "true only while initializing";
+    Integer n(start = 0, fixed = true) "rises of atStart after the initialization: 0";
+    Integer m(start = 0, fixed = true) "rises of not atStart: 1 (the end of the initialization)";
+  initial equation
+    x = y;
+  equation
+    der(x) = -x;
+    started = initial() or pre(started);
+    when atStart then
+      n = pre(n) + 1;
+    end when;
+    when not atStart then
+      m = pre(m) + 1;
+    end when;
+  end InitialValue;
 end Events;

@@ -419,6 +419,14 @@ static int rcs_eval(rcs_inst_t* I, double t, const double* x, double* dx, double
         if (strict) RCS_ERR(I, "evaluation of the model equations (rcs_ode) failed at t=%.17g", t);
         return RCS_EV_FAIL;
     }
+#if RCS_NPHASE > 0
+    /* initial() as a value: true until the initialization is over (an indicator that no
+     * integration step can cross; its switch flips in the event that ends the
+     * initialization, see fmi2ExitInitializationMode) */
+    for (i = 0; i < RCS_NZ; i++)
+        if (rcs_zc_phase[i])
+            g[i] = (d->mode == RCS_MODE_INSTANTIATED || d->mode == RCS_MODE_INIT) ? 1.0 : -1.0;
+#endif
     if (strict && !rcs_all_finite(dx, RCS_NX, w, RCS_NW, g, RCS_NZ)) {
         /* slow path only on failure.  A violated level-error assert of the same evaluation
          * is the cause to report (e.g. a function's assert on the argument of a sqrt). */
@@ -1375,6 +1383,17 @@ RCS_API fmi2Status fmi2ExitInitializationMode(fmi2Component c)
     }
     if (rcs_check_asserts(I) != fmi2OK) return fmi2Error; /* stays in initialization mode */
     I->d.mode = RCS_MODE_STEP;
+#if RCS_NPHASE > 0
+    /* initial() becomes false: an event at the start time (relations, then the when-
+     * clauses and the Booleans that read it) */
+    memcpy(I->swp, I->d.sw, sizeof(double) * RCS_NZ1);
+    if (rcs_sw_fixpoint(I, I->d.time, I->d.v + RCS_OFF_X, I->d.v + RCS_OFF_DX,
+                        I->d.v + RCS_OFF_W, I->d.g, 1, 1) != fmi2OK
+        || rcs_event_iteration(I, I->d.time) != fmi2OK || rcs_check_asserts(I) != fmi2OK) {
+        I->d.mode = RCS_MODE_ERROR;
+        return fmi2Error;
+    }
+#endif
     rcs_log(I, fmi2OK, RCS_LOG_ALL, "fmi2ExitInitializationMode: initialized at t=%.17g", I->d.time);
     return fmi2OK;
 }
