@@ -10,7 +10,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from scipy.integrate import quad
 
-from railcosim.compiler import UnsupportedModelicaError, build_fmu
+from railcosim.compiler import BuildError, build_fmu
 
 BUILTINS = Path(__file__).parent / "builtins"
 T = np.linspace(0.0, 1.0, 101)
@@ -88,12 +88,48 @@ def test_der_of_an_expression_of_the_state(fmu):
     assert np.max(np.abs(res["x"] - np.exp(-res["time"]))) < 1e-8
 
 
-def test_mod_of_time_is_refused_naming_function_and_line(tmp_path):
-    with pytest.raises(UnsupportedModelicaError) as err:
-        build_fmu("Builtins.ModOfTime", [BUILTINS], tmp_path, frontend="rumoca", use_cache=False)
+def test_mod_rem_div_of_time_varying_arguments(fmu):
+    """Against NumPy's definitions (floor for mod, truncation for div and rem; Modelica
+    3.6, 3.7.2), Integer and Real, in an equation and in a function, with events at the
+    jumps: s' = mod(t, 0.3) integrates to a sum of triangles."""
+    names = ["y", "r", "d", "i", "k", "kr", "kd", "w", "s"]
+    res = simulate_fmu(str(fmu("ModOfTime")), stop_time=1.0, output_interval=0.01,
+                       relative_tolerance=1e-10, output=names)
+    t = res["time"]
+    a, b = 5 * t - 2, 1.5
+    # samples within 1e-9 s of a jump of the sawtooths are not compared
+    grid = np.abs(t[:, None] * np.array([5 / 1.5, 10.0, 7 / (2 * np.pi)])
+                  - np.round(t[:, None] * np.array([5 / 1.5, 10.0, 7 / (2 * np.pi)]))) > 1e-6
+    away = grid.all(axis=1)
+    assert away.sum() > 60
+    i = np.floor(10 * t + 1e-12) - 3
+    expected = {
+        "y": a - np.floor(a / b) * b,
+        "r": (2 - 5 * t) - np.trunc((2 - 5 * t) / b) * b,
+        "d": np.trunc(a / b),
+        "i": i,
+        "k": np.mod(i, 4),
+        "kr": np.fmod(i, 4),
+        "kd": np.trunc(i / 4),
+        "w": np.mod(7 * t - 1, 2 * np.pi),
+    }
+    for name, e in expected.items():
+        assert np.max(np.abs(res[name] - e)[away]) < 1e-9, name
+    tri = 0.3**2 / 2  # one tooth of mod(t, 0.3)
+    s = np.floor(t / 0.3 + 1e-12) * tri + np.mod(t, 0.3) ** 2 / 2
+    assert np.max(np.abs(res["s"] - s)) < 1e-8
+
+
+def test_an_error_after_a_rewritten_quotient_names_the_original_file_and_line(tmp_path):
+    src = BUILTINS / "Builtins.mo"
+    line = next(n for n, text in enumerate(src.read_text().splitlines(), 1)
+                if "undefinedName" in text)
+    with pytest.raises(BuildError) as err:
+        build_fmu("Builtins.QuotientPlace", [BUILTINS], tmp_path, frontend="rumoca",
+                  use_cache=False)
     msg = str(err.value)
-    assert "Builtins.mo:" in msg and "mod()" in msg and "Builtins.ModOfTime" in msg
-    assert "\n" not in msg
+    assert f"{src}:{line}" in msg and "undefinedName" in msg
+    assert "quotient-overlay" not in msg
 
 
 def test_block_diagram_with_real_input_output_connectors(fmu):

@@ -491,3 +491,23 @@ def test_initial_as_a_value_is_true_only_while_initializing(fmu):
     assert np.all(res["y"] == 2)
     assert np.all(res["started"]) and not np.any(res["atStart"])
     assert np.all(res["n"] == 0) and np.all(res["m"] == 1)
+
+
+def test_terminal_fires_when_the_run_ends(fmu):
+    """terminal() is false during the run; fmi2Terminate ends it with a last event where
+    ``when terminal()`` records x(T) = exp(-T), read after fmi2Terminate."""
+    from fmpy import extract, read_model_description
+
+    from .test_fmi_runtime import Slave
+
+    path = str(fmu("TerminalValue"))
+    s = Slave(extract(path), read_model_description(path), "terminal")
+    s.init()
+    for k in range(10):
+        s.fmu.doStep(0.1 * k, 0.1)
+        x, x_end, flag = s.get("x", "xEnd", "flag")
+        assert (x_end, flag) == (-1.0, 0.0)
+    s.fmu.terminate()
+    x, x_end, flag = s.get("x", "xEnd", "flag")
+    assert abs(x - np.exp(-1.0)) < 1e-7 and x_end == x and flag == 1.0
+    s.fmu.freeInstance()

@@ -65,9 +65,11 @@ class Relation:
     indicator: str  # name of the algebraic variable holding lhs - rhs
     switch: str  # name of the switch input
     initial_edge: bool = False  # false before initialization (sample(): ticks at its start)
-    #: initial() as a value: the runtime holds the indicator at +1 before and during
-    #: initialization and at -1 after it (its switch flips in an event at the start time)
-    initial_phase: bool = False
+    #: a phase of the simulation run rather than a relation of the model's variables; the
+    #: runtime holds the indicator. 1: initial() (+1 before and during the initialization,
+    #: -1 after it: its switch flips in an event at the start time); 2: terminal() (-1
+    #: until fmi2Terminate, which flips it in a last event)
+    phase: int = 0
 
 
 @dataclass

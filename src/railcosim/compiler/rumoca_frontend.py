@@ -38,6 +38,7 @@ import casadi as ca
 import numpy as np
 
 from . import pymoca_workarounds as wa
+from . import quotients
 from .errors import BuildError, ModelicaSyntaxError, StructuralError, UnsupportedModelicaError
 from .frontend import RELATIONS, Assertion, FlatModel, Reinit, Relation, Scalar
 from .lookup import ANNOTATION as LOOKUP_ANNOTATION
@@ -74,7 +75,6 @@ STORAGE_KEYS = (
 #: storage sections whose content the embedded runtime cannot execute
 UNSUPPORTED_SECTIONS = {
     "model_event_transactions": "when-equations / reinit",
-    "terminals": "terminal()",
     "delays": "delay()",
 }
 RELATION_OPS = {"greater": ">", "greater_equal": ">=", "less": "<", "less_equal": "<="}
@@ -133,9 +133,13 @@ def rumoca_version() -> str:
 
 
 @contextmanager
-def _cache_env(cache: Path):
-    """rumoca writes a parse cache under $XDG_CACHE_HOME/rumoca: point it into our cache."""
+def _cache_env(cache: Path) -> Iterator[Path]:
+    """rumoca writes a parse cache under $XDG_CACHE_HOME/rumoca: point it into our cache
+    (yielded: the folder used). rumoca would also read the libraries on $MODELICAPATH by
+    itself: the front end hands it the roots (``library.py``, possibly overlaid, see
+    ``quotients``), so the variable is cleared while rumoca runs."""
     old = os.environ.get("XDG_CACHE_HOME")
+    old_path = os.environ.pop("MODELICAPATH", None)
     try:
         cache.mkdir(parents=True, exist_ok=True)
     except OSError as exc:  # an unwritable cache only costs speed (as for the FMU cache)
@@ -147,12 +151,14 @@ def _cache_env(cache: Path):
         cache = Path(tempfile.mkdtemp(prefix="railcosim-rumoca-"))
     os.environ["XDG_CACHE_HOME"] = str(cache)
     try:
-        yield
+        yield cache
     finally:
         if old is None:
             os.environ.pop("XDG_CACHE_HOME", None)
         else:
             os.environ["XDG_CACHE_HOME"] = old
+        if old_path is not None:
+            os.environ["MODELICAPATH"] = old_path
 
 
 def _entry_file(
@@ -311,24 +317,34 @@ def export_dae(
     except ImportError as exc:  # pragma: no cover - rumoca is a dependency
         raise BuildError("the rumoca front end needs the 'rumoca' package") from exc
     entry, roots = _entry_file(sources, model_name, lib_roots)
-    with _cache_env(cache):
+
+    def restored(err: BuildError) -> BuildError:
+        if overlay.back:
+            err.args = (quotients.restore_paths(str(err), overlay.back),)
+        return err
+
+    with _cache_env(cache) as used:
+        # mod/rem/div written out by their definitions (rumoca 0.10.2 loses their equations)
+        overlay = quotients.overlay_roots(entry, roots, used)
+        entry, roots = overlay.entry, overlay.roots
         try:
             session = _session(rumoca, roots)
             model = session.load(str(entry), model=model_name)
             text = model.to_json("dae")
         except rumoca.RumocaError as exc:
             _raise_syntax_error(sources)
-            raise _diag_error(exc, model_name, sources) from None
+            raise restored(_diag_error(exc, model_name, sources)) from None
         except BaseException as exc:  # rumoca panics surface as PanicException (BaseException)
             if isinstance(exc, (KeyboardInterrupt, SystemExit)):
                 raise
             if _SESSIONS is not None:  # a panicked session is not reused
                 _SESSIONS.pop(tuple(str(r) for r in roots), None)
-            raise _diag_error(exc, model_name, sources) from None
+            raise restored(_diag_error(exc, model_name, sources)) from None
     dae = json.loads(text)
     smap = dae.pop("source_map", {}) or {}
     dae["_files"] = {
-        int(fid): (path, _line_starts(content)) for fid, path, content in smap.get("files", [])
+        int(fid): (quotients.restore_paths(path, overlay.back), _line_starts(content))
+        for fid, path, content in smap.get("files", [])
     }
     validate(dae, model_name)
     return dae
@@ -831,6 +847,8 @@ class Converter:
         if ck == "condition" and isinstance(cv, int) and (
                 self.st["conditions"][cv]["node"] == "initial"):
             return self._initial_value()
+        if ck == "terminal":
+            return self._terminal_value()
         if ck == "condition" and isinstance(cv, int) and self.in_equations:
             node = self.st["conditions"][cv]["node"]
             if isinstance(node, dict) and next(iter(node)) in ("clock", "relation"):
@@ -1085,7 +1103,7 @@ class Converter:
         return sw_sym
 
     def _new_switch(self, text: str, diff: Any, op: str, initial_edge: bool = False,
-                    initial_phase: bool = False) -> Any:
+                    phase: int = 0) -> Any:
         """An event switch for ``diff <op> 0`` with its indicator variable and equation."""
         k = len(self.relations) + 1
         ind, sw = f"_zc{k}", f"_sw{k}"
@@ -1101,20 +1119,29 @@ class Converter:
         self.indicator_rows.append(ind_sym - diff)
         self.relations.append(
             Relation(text, RELATIONS[RELATION_OPS[op]], ind, sw, initial_edge=initial_edge,
-                     initial_phase=initial_phase)
+                     phase=phase)
         )
         return sw_sym
 
     def _initial_value(self) -> Any:
         """``initial()`` read as a value (``if initial() then ...``, ``b = ... or
         initial()``): true while the model initializes, false after. An event switch whose
-        indicator the runtime sets (see ``Relation.initial_phase``); the end of the
+        indicator the runtime sets (see ``Relation.phase``); the end of the
         initialization is an event at the start time, where Booleans that read it are
         updated."""
         if "initial_value" not in self.clock_switch:
             self.clock_switch["initial_value"] = self._new_switch(
-                "initial()", ca.SX(1.0), "greater", initial_phase=True)
+                "initial()", ca.SX(1.0), "greater", phase=1)
         return self.clock_switch["initial_value"]
+
+    def _terminal_value(self) -> Any:
+        """``terminal()``: false until the run ends. fmi2Terminate flips it in a last
+        event, where ``when terminal() then ...`` fires (the values read after
+        fmi2Terminate are those after the clause)."""
+        if "terminal" not in self.clock_switch:
+            self.clock_switch["terminal"] = self._new_switch(
+                "terminal()", ca.SX(-1.0), "greater", phase=2)
+        return self.clock_switch["terminal"]
 
     def _clock_rational(self, c: int) -> tuple[int, int, int, int] | None:
         """(period num, den, phase num, den) of clock ``c`` if it is periodic, anchored at
@@ -2059,9 +2086,10 @@ class Converter:
                     "initial()", ca.SX(1.0), "greater", initial_edge=True
                 )
             return self.clock_switch["initial"]
+        if node == "terminal":
+            return self._terminal_value()
         if not isinstance(node, dict):
-            what = {"terminal": "terminal()"}.get(node, str(node))
-            raise self.refuse(f"{what} in a when-condition", self.name)
+            raise self.refuse(f"the when-condition '{node}'", self.name)
         (k, v), = node.items()
         if k == "clock":
             return self._clock_switch(v)

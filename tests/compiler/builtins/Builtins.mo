@@ -150,9 +150,31 @@ package Builtins "Built-in functions, enumerations, der(expr), a table-interpola
     y = viaTwoOutputs(x);
   end MultiOutputForms;
 
-  model ModOfTime "mod() of a time-varying argument: refused"
-    output Real y = mod(5*time - 2, 1.5);
+  function wrapAngle "mod() in a function: phi wrapped into [0, 2 pi)"
+    input Real phi;
+    output Real w;
+  algorithm
+    w := mod(phi, 2*3.141592653589793);
+  end wrapAngle;
+  model ModOfTime "mod, rem and div of time-varying Real and Integer arguments"
+    output Real y = mod(5*time - 2, 1.5) "sawtooth in [0, 1.5)";
+    Real r = rem(2 - 5*time, 1.5) "sign of the dividend";
+    Real d = div(5*time - 2, 1.5) "quotient rounded towards zero";
+    Integer i = integer(10*time) - 3 "from -3 up";
+    Integer k = mod(i, 4) "in 0..3";
+    Integer kr = rem(i, 4) "sign of i";
+    Integer kd = div(i,
+      4) "towards zero (a call over two lines)";
+    Real w = wrapAngle(7*time - 1) "in a function";
+    Real s(start = 0, fixed = true) "integral of the sawtooth mod(time, 0.3)";
+  equation
+    der(s) = mod(time, 0.3);
   end ModOfTime;
+  model QuotientPlace "an error after a rewritten mod(): its line must stay right"
+    Real y = mod(time,
+      2);
+    Real z = undefinedName + 1;
+  end QuotientPlace;
   model StringConstantBesideSubscript "a String constant and a parameter subscript"
     constant String label = "gain" "a label [-]";
     parameter Integer n = 3 "size [1]";

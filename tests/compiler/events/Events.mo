@@ -352,4 +352,14 @@ package Events "when/reinit with state events located by the runtime"
       m = pre(m) + 1;
     end when;
   end InitialValue;
+  model TerminalValue "when terminal(): x recorded when the run ends"
+    Real x(start = 1, fixed = true) "x = exp(-t)";
+    discrete Real xEnd(start = -1, fixed = true) "x at the end of the run; -1 before";
+    Real flag = if terminal() then 1 else 0 "0 during the run, 1 after fmi2Terminate";
+  equation
+    der(x) = -x;
+    when terminal() then
+      xEnd = x;
+    end when;
+  end TerminalValue;
 end Events;

@@ -420,12 +420,15 @@ static int rcs_eval(rcs_inst_t* I, double t, const double* x, double* dx, double
         return RCS_EV_FAIL;
     }
 #if RCS_NPHASE > 0
-    /* initial() as a value: true until the initialization is over (an indicator that no
-     * integration step can cross; its switch flips in the event that ends the
-     * initialization, see fmi2ExitInitializationMode) */
-    for (i = 0; i < RCS_NZ; i++)
-        if (rcs_zc_phase[i])
+    /* initial() and terminal(): indicators that no integration step can cross, held by the
+     * mode; their switches flip in the events that end the initialization
+     * (fmi2ExitInitializationMode) and the run (fmi2Terminate) */
+    for (i = 0; i < RCS_NZ; i++) {
+        if (rcs_zc_phase[i] == 1)
             g[i] = (d->mode == RCS_MODE_INSTANTIATED || d->mode == RCS_MODE_INIT) ? 1.0 : -1.0;
+        else if (rcs_zc_phase[i] == 2)
+            g[i] = d->mode == RCS_MODE_TERMINATED ? 1.0 : -1.0;
+    }
 #endif
     if (strict && !rcs_all_finite(dx, RCS_NX, w, RCS_NW, g, RCS_NZ)) {
         /* slow path only on failure.  A violated level-error assert of the same evaluation
@@ -1405,6 +1408,19 @@ RCS_API fmi2Status fmi2Terminate(fmi2Component c)
     if (!rcs_mode_ok(I, "fmi2Terminate",
                      RCS_M(RCS_MODE_STEP) | RCS_M(RCS_MODE_ERROR) | RCS_M(RCS_MODE_TERMINATED)))
         return fmi2Error;
+#if RCS_NPHASE > 0
+    if (I->d.mode == RCS_MODE_STEP) {
+        /* terminal() becomes true: a last event (when terminal() then ...) */
+        I->d.mode = RCS_MODE_TERMINATED;
+        memcpy(I->swp, I->d.sw, sizeof(double) * RCS_NZ1);
+        if (rcs_sw_fixpoint(I, I->d.time, I->d.v + RCS_OFF_X, I->d.v + RCS_OFF_DX,
+                            I->d.v + RCS_OFF_W, I->d.g, 1, 1) != fmi2OK
+            || rcs_event_iteration(I, I->d.time) != fmi2OK || rcs_check_asserts(I) != fmi2OK) {
+            I->d.mode = RCS_MODE_ERROR;
+            return fmi2Error;
+        }
+    }
+#endif
     I->d.mode = RCS_MODE_TERMINATED;
     rcs_log(I, fmi2OK, RCS_LOG_ALL, "fmi2Terminate at t=%.17g (%ld steps, %ld events)", I->d.time,
             I->d.n_steps, I->d.n_events);

@@ -1,0 +1,110 @@
+"""mod/rem/div written out for rumoca (railcosim.compiler.quotients): the text rewrite,
+and the overlay of a library root. Values of the rewritten calls: test_builtins."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+from railcosim.compiler import build_fmu
+from railcosim.compiler.quotients import overlay_roots, restore_paths, rewrite
+
+
+def _value(expr: str, **env: float) -> float:
+    """Evaluate a rewritten Modelica expression (if/then/else, integer()) in Python."""
+    py = expr.replace("integer(", "_floor(")
+    # (if c then a else b) -> (a if c else b) for the one form the rewrite writes
+    while "(if " in py:
+        start = py.index("(if ")
+        depth, j = 0, start
+        while True:
+            depth += {"(": 1, ")": -1}.get(py[j], 0)
+            if depth == 0:
+                break
+            j += 1
+        inner = py[start + 4 : j]
+        cond, rest = inner.split(" then ", 1)
+        a, b = rest.split(" else ", 1)
+        py = f"{py[:start]}(({a}) if ({cond}) else ({b})){py[j + 1:]}"
+    return eval(py, {"_floor": np.floor}, env)  # noqa: S307 - test expressions only
+
+
+@pytest.mark.parametrize("x", [-7.5, -7.0, -1.2, -0.4, 0.0, 0.4, 3.0, 7.5, 8.9])
+@pytest.mark.parametrize("y", [2.0, -2.0, 0.7])
+def test_rewritten_calls_follow_the_definitions(x, y):
+    """mod = x - floor(x/y) y, div truncates, rem = x - div y (Modelica 3.6, 3.7.2; NumPy's
+    mod, trunc and fmod are the independent reference)."""
+    for name, ref in (("mod", np.mod(x, y)), ("div", np.trunc(x / y)),
+                      ("rem", np.fmod(x, y))):
+        text, n = rewrite(f"{name}(x, y)")
+        assert n == 1 and name not in text.replace("integer", "")
+        got = _value(text, x=x, y=y)
+        if name != "div" and abs(x / y - round(x / y)) < 1e-9:
+            # x a multiple of y in decimal but not in binary (-7 and 0.7): NumPy's exact
+            # remainder may be y - 5e-16 where the definition's rounded quotient gives 0
+            assert min(abs(got - ref), abs(abs(got - ref) - abs(y))) < 1e-12, (name, text)
+        else:
+            assert got == pytest.approx(ref, abs=1e-12), (name, text)
+
+
+def test_strings_comments_member_access_and_named_arguments_are_left_alone():
+    src = ('s = "mod(a, b)"; // div(1, 2)\n/* rem(3, 4) */ x = Modelica.Math.mod(a, b);\n'
+           "q = mod(x = 1, y = 2); 'mod'(a, b); z = mod(a);")
+    assert rewrite(src) == (src, 0)
+
+
+def test_nested_and_multi_line_calls_keep_the_line_numbers():
+    src = "a = mod(div(i, j),\n  rem(k, // the divisor\n 3));\nb = 1;\n"
+    text, n = rewrite(src)
+    assert n == 3
+    assert text.count("\n") == src.count("\n")
+    assert text.splitlines()[-1] == "b = 1;"
+    assert "mod" not in text and "div" not in text and "rem" not in text
+    assert "the divisor" not in text  # the comment left the copies
+
+
+def test_a_class_named_like_the_function_is_not_rewritten():
+    text, n = rewrite("y = mod(a, b) + div(a, b);", skip=frozenset({"mod"}))
+    assert n == 1 and "mod(a, b)" in text
+
+
+LIB = """within ;
+package QLib "a library on the library path that calls mod()"
+  model Saw "y = mod(t, 0.25)"
+    Real y = mod(time, 0.25);
+  end Saw;
+end QLib;
+"""
+
+
+def test_a_library_root_is_overlaid_and_its_paths_restored(tmp_path):
+    root = tmp_path / "lib"
+    (root / "QLib").mkdir(parents=True)
+    (root / "QLib" / "package.mo").write_text(LIB)
+    (root / "Other.mo").write_text("model Other\n  Real x = 1;\nend Other;\n")
+    entry = root / "QLib" / "package.mo"
+    ov = overlay_roots(entry, [root], tmp_path / "cache")
+    assert ov.rewritten == 1 and ov.roots != [root]
+    over = ov.roots[0]
+    assert ov.entry == over / "QLib" / "package.mo" and "Real y = mod(" not in ov.entry.read_text()
+    assert (over / "Other.mo").read_text() == (root / "Other.mo").read_text()
+    assert restore_paths(f"{over}/QLib/package.mo:4", ov.back) == f"{root}/QLib/package.mo:4"
+    # sources without a call: no overlay
+    alone = tmp_path / "alone"
+    alone.mkdir()
+    (alone / "Other.mo").write_text("model Other\n  Real x = 1;\nend Other;\n")
+    none = overlay_roots(alone / "Other.mo", [alone], tmp_path / "c3")
+    assert none.roots == [alone] and none.back == {}
+
+
+def test_a_model_from_the_library_path_with_mod_builds_and_runs(tmp_path, monkeypatch):
+    root = tmp_path / "lib"
+    (root / "QLib").mkdir(parents=True)
+    (root / "QLib" / "package.mo").write_text(LIB)
+    monkeypatch.setenv("MODELICAPATH", str(root))
+    fmu = build_fmu("QLib.Saw", [], tmp_path / "out", frontend="rumoca", use_cache=False).fmu
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.01, output=["y"])
+    t = res["time"]
+    away = np.abs(t * 4 - np.round(t * 4)) > 1e-6
+    assert np.max(np.abs(res["y"] - np.mod(t, 0.25))[away]) < 1e-12
