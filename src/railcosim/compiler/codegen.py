@@ -536,7 +536,12 @@ def _event_function(fm: FlatModel, x, u, p, pc, t, sw, w_expr) -> ca.Function:
         # level-triggered updates only in a call with level_on = 1: the runtime makes it
         # once no edge-triggered clause fires (the when-updates of this instant applied
         # and the relations settled), so they never latch an intermediate state
-        fire = now * level_on if r.level else ca.logic_and(now, ca.logic_not(before))
+        if r.fires is not None:
+            fire = ca.SX(r.fires)
+        elif r.level:
+            fire = now * level_on
+        else:
+            fire = ca.logic_and(now, ca.logic_not(before))
         x_new[r.state] = ca.if_else(fire, r.value, x_new[r.state])
         fired = fired + fire
     f = ca.Function(

@@ -97,6 +97,9 @@ class Reinit:
     #: fires whenever the condition holds at an event (not only when it becomes true):
     #: a Boolean defined through its own pre(), updated until event iteration settles
     level: bool = False
+    #: the firing expression (of the switches and their pre values) when it is not the
+    #: rising edge of ``condition``: ``when {a, b}`` fires where any element rises
+    fires: Any = None
 
 
 @dataclass

@@ -38,7 +38,7 @@ import casadi as ca
 import numpy as np
 
 from . import pymoca_workarounds as wa
-from . import quotients
+from . import quotients, tables
 from .errors import BuildError, ModelicaSyntaxError, StructuralError, UnsupportedModelicaError
 from .frontend import RELATIONS, Assertion, FlatModel, Reinit, Relation, Scalar
 from .lookup import ANNOTATION as LOOKUP_ANNOTATION
@@ -77,6 +77,8 @@ UNSUPPORTED_SECTIONS = {
     "model_event_transactions": "when-equations / reinit",
     "delays": "delay()",
 }
+#: external C functions of the MSL table blocks written as expressions (tables.py)
+TABLE_PREFIXES = ("ModelicaStandardTables_CombiTimeTable_", "ModelicaStandardTables_CombiTable1D_")
 RELATION_OPS = {"greater": ">", "greater_equal": ">=", "less": "<", "less_equal": "<="}
 MATH1 = {
     "abs": ca.fabs,
@@ -472,6 +474,22 @@ class _Record:
     fields: tuple[Any, ...]
 
 
+@dataclass(frozen=True)
+class _AnyRise:
+    """``when {a, b, ...}``: fires where any element becomes true (not where ``a or b``
+    does: with ``a`` true, a rise of ``b`` fires too). ``parts`` are conditions of
+    switches."""
+
+    parts: tuple[Any, ...]
+
+    def level(self) -> Any:
+        """``a or b or ...`` (the condition's value, e.g. for the event's text)."""
+        out = ca.SX(self.parts[0])
+        for p in self.parts[1:]:
+            out = ca.logic_or(out, ca.SX(p))
+        return out
+
+
 def _obj(v: Any) -> np.ndarray:
     a = np.empty((), dtype=object)
     a[()] = v
@@ -547,6 +565,9 @@ class Converter:
             isub += m
         self.vtypes = st["value_types"]
         self.variables = st["variables"]
+        self.var_index = {v["name"]: k for k, v in enumerate(self.variables)}
+        #: parameters consumed at build time (subscripts, table settings): FMU constants
+        self._folded: set[str] = set()
         self.functions = st["functions"]
         self.domains = st["domains"]
         self.memo: dict[int | tuple[str, int], Any] = {}
@@ -1174,6 +1195,8 @@ class Converter:
             # an event clock Clock(b): ticks where the Boolean b (defined by relations)
             # becomes true; its partition's updates fire on that edge
             sw = self._event_cond(kind["triggered"])
+            if isinstance(sw, _AnyRise):
+                raise self.refuse("an event clock on a condition vector", where)
             if _is_num(sw):
                 raise self.refuse("an event clock with a constant condition", where)
             self.clock_switch[c] = sw
@@ -1274,7 +1297,6 @@ class Converter:
                     continue  # String parameters have no symbol
                 for k, e in enumerate(self._elements(self.sym[vi])):
                     self._structural[e.name()] = (a["binding"], k)
-            self._folded: set[str] = set()
         for _ in range(20):
             syms = [s for s in ca.symvar(v) if s.name() in self._structural]
             if not syms:
@@ -1530,6 +1552,9 @@ class Converter:
         fi = body["function"]
         fn = self.functions[fi]
         if fn.get("external") is not None:
+            symbol = str((fn["external"] or {}).get("symbol", ""))
+            if symbol.startswith(TABLE_PREFIXES):
+                return [self._table_call(symbol, fn, i, ctx)]
             return self._refuse_node(f"external function '{fn['name']}'", i)
         args = [self.ev(o, ctx) for o in self.node_ops[i]]
         if fi not in self.lookup_fn:
@@ -1553,6 +1578,178 @@ class Converter:
                 f"function '{fn['name']}' reading a variable before assigning it", i
             )
         return fctx.fvalues[: len(fn["outputs"])]
+
+    # MSL table blocks (external C functions of ModelicaStandardTables) ------------
+    def _table_call(self, symbol: str, fn: dict, i: int, ctx: _Ctx | None) -> Any:
+        """A call of a ModelicaStandardTables function on a table object that rumoca
+        evaluated at build time (``external_tables``): written as an expression (see
+        ``tables.py``)."""
+        ops = self.node_ops[i]
+        kind, _, what = symbol[len("ModelicaStandardTables_"):].partition("_")
+        if kind not in ("CombiTimeTable", "CombiTable1D") or not ops:
+            return self._refuse_node(f"the table function '{fn['name']}' ({symbol})", i)
+        table, prefix = self._table_object(ops[0], fn, i)
+        xs = table.abscissa
+        if what in ("minimumTime", "minimumAbscissa"):
+            return xs[0]
+        if what in ("maximumTime", "maximumAbscissa"):
+            return xs[-1]
+        if what == "nextTimeEvent":
+            # the time events of the table are event switches of its value here (see
+            # below): no time event is requested through nextTimeEvent (its value stays
+            # Modelica.Constants.inf)
+            return 1e60
+        if what not in ("getValue", "getDerValue"):
+            return self._refuse_node(f"the table function '{fn['name']}' ({symbol})", i)
+        args = [self.ev(o, ctx) for o in ops[1:]]
+        need = {("CombiTimeTable", "getValue"): 4, ("CombiTimeTable", "getDerValue"): 5,
+                ("CombiTable1D", "getValue"): 2, ("CombiTable1D", "getDerValue"): 3}[
+                    (kind, what)]
+        if len(args) != need:
+            return self._refuse_node(f"the table function '{fn['name']}' with "
+                                     f"{len(args) + 1} arguments", i)
+        icol = self.fold(ca.SX(args[0])) if not _is_num(args[0]) else args[0]
+        if not _is_num(icol) and not (isinstance(icol, ca.SX) and icol.is_constant()):
+            return self._refuse_node(f"a column of the table '{prefix or self.name}' that is "
+                                     "not known at build time", i)
+        icol = int(_to_float(icol))
+        if not 1 <= icol <= len(table.columns):
+            return self._refuse_node(f"output {icol} of the table '{prefix or self.name}', "
+                                     f"which has {len(table.columns)}", i)
+        x = ca.SX(args[1])
+        u = ca.SX.sym(f"_table_argument_{i}")
+        if kind == "CombiTimeTable":
+            val = self._time_table_value(table, prefix, icol, u, x, i)
+        else:
+            val, ok = tables.value(table, icol, u)
+            if ok is not None:
+                self._table_range_assert(ca.substitute(ok, u, x), prefix, i)
+        if what == "getDerValue":  # d/dt of the value: its slope times der(argument)
+            val = ca.jacobian(val, u) * args[-1]
+        return ca.substitute(val, u, x)
+
+    def _time_table_value(self, table: tables.Table, prefix: str, icol: int, u: Any,
+                          x: Any, i: int) -> Any:
+        """CombiTimeTable's output ``icol`` at the scaled time ``u`` (a placeholder for the
+        argument ``x``): 0 before startTime, then the table at ``u - shiftTime`` (both
+        scaled by timeScale). Its jumps (and startTime) are event switches on ``x``."""
+        start, shift = (self._table_setting(prefix, name, i) / self._table_setting(
+            prefix, "timeScale", i) for name in ("startTime", "shiftTime"))
+        tau = u - shift
+        label = prefix or self.name
+        events = frozenset(table.jumps()) if table.extrapolation != tables.PERIODIC else (
+            frozenset())
+
+        def switch(xk: float) -> Any:
+            return self._new_switch(f"{label}: time event at the table abscissa {xk:g}",
+                                    ca.substitute(tau - xk, u, x), "greater_equal")
+
+        val, ok = tables.value(table, icol, tau, switch, events)
+        if ok is not None:
+            self._table_range_assert(ca.substitute(ok, u, x), prefix, i)
+        started = self._new_switch(f"{label}: startTime", x - start, "greater_equal")
+        return ca.if_else(started, val, 0.0)
+
+    def _table_range_assert(self, ok: Any, prefix: str, i: int) -> None:
+        where, label = self.where_node(i), prefix or self.name
+        if self.fn_assert_barrier is not None:
+            raise self.refuse(f"a table with NoExtrapolation ('{label}') read in "
+                              f"{self.fn_assert_barrier}", where)
+        self.fn_asserts.append((ok, f"the argument of table '{label}' inside its range "
+                                f"({where})", f"{label}: extrapolation error (the table has "
+                                "extrapolation = NoExtrapolation)", 0))
+
+    def _table_setting(self, prefix: str, name: str, i: int) -> float:
+        """A parameter of the table block ``prefix`` (startTime, shiftTime, timeScale):
+        its value at build time (the parameter becomes a constant of the FMU)."""
+        full = f"{prefix}.{name}" if prefix else name
+        vi = self.var_index.get(full)
+        if vi is None:
+            raise self.refuse(f"a CombiTimeTable without the parameter '{full}'",
+                              self.where_node(i))
+        return self._build_time_number(vi, i)
+
+    def _build_time_number(self, vi: int, i: int) -> float:
+        var = self.variables[vi]
+        node = var["attributes"].get("binding")
+        if var["role"] not in ("parameter", "constant") or node is None:
+            raise self.refuse(f"'{var['name']}' without a value known at build time",
+                              self.where_node(i))
+        val = ca.SX(self.ev(node))
+        params = {self.sym[k].name(): k for k, v in enumerate(self.variables)
+                  if v["role"] in ("parameter", "constant") and isinstance(self.sym[k], ca.SX)
+                  and v["attributes"].get("binding") is not None}
+        for _ in range(20):
+            syms = [x for x in ca.symvar(val) if x.name() in params]
+            if not syms:
+                break
+            vals = [ca.SX(self.ev(self.variables[params[x.name()]]["attributes"]["binding"]))
+                    for x in syms]
+            val = ca.substitute(val, ca.vertcat(*syms), ca.vertcat(*vals))
+            self._mark_folded(syms)
+        if not val.is_constant():
+            raise self.refuse(f"'{var['name']}' without a value known at build time",
+                              self.where_node(i))
+        self._mark_folded([self.sym[vi]])
+        return float(val)
+
+    def _mark_folded(self, syms: list[Any]) -> None:
+        """Parameters consumed at build time: constants of the FMU, not tunable."""
+        self._folded.update(x.name() for x in syms)
+
+    def _table_object(self, node: int, fn: dict, i: int) -> tuple[tables.Table, str]:
+        """The table object a table function is called on: the parameter (``tableID``)
+        whose value rumoca replaced by the id of an evaluated table; its block's name."""
+        (kind, body), = self.nodes[node].items()
+        vi = body.get("parameter") if kind == "coordinate" and isinstance(body, dict) else None
+        var = self.variables[vi] if isinstance(vi, int) else None
+        lit = None
+        if var is not None and var["attributes"].get("binding") is not None:
+            bnode = self.nodes[var["attributes"]["binding"]]
+            lit = (bnode.get("literal") or {}).get("integer")
+        found = [t for t in self.dae.get("external_tables", []) if t.get("id") == lit]
+        if var is None or not found:
+            raise self.refuse(f"the table function '{fn['name']}' on a table object that "
+                              "was not evaluated at build time (tables read from files "
+                              "are not supported)", self.where_node(i))
+        t = found[0]
+        table = tables.Table(tuple(tuple(float(v) for v in row) for row in t["data"]),
+                             tuple(int(c) for c in t.get("columns", [])),
+                             int(t.get("smoothness", 1)), int(t.get("extrapolation", 1)))
+        prefix = var["name"].rpartition(".")[0]
+        problem = table.problem()
+        if problem is not None:
+            raise self.refuse(f"{problem} (table '{prefix or self.name}')", self.where_node(i))
+        # the table's settings were consumed at build time: not tunable in the FMU
+        for name in ("table", "columns", "smoothness", "extrapolation", "startTime",
+                     "shiftTime", "timeScale", "timeEvents", "tableOnFile"):
+            k = self.var_index.get(f"{prefix}.{name}" if prefix else name)
+            if k is not None:
+                self._mark_consumed(k)
+        return table, prefix
+
+    def _mark_consumed(self, vi: int) -> None:
+        """Parameter ``vi`` and every parameter its binding reads (transitively) were
+        consumed at build time: constants of the FMU (setting them would change nothing)."""
+        params = {e.name(): k for k, v in enumerate(self.variables)
+                  if v["role"] in ("parameter", "constant") and self.sym[k] is not None
+                  for e in self._elements(self.sym[k])}
+        seen: set[int] = set()
+        todo = [vi]
+        while todo:
+            k = todo.pop()
+            if k in seen or self.sym[k] is None:
+                continue
+            seen.add(k)
+            self._mark_folded(self._elements(self.sym[k]))
+            node = self.variables[k]["attributes"].get("binding")
+            if node is None:
+                continue
+            with contextlib.suppress(UnsupportedModelicaError):
+                for e in self._elements(self.ev(node)):
+                    if isinstance(e, ca.SX):
+                        todo.extend(params[x.name()] for x in ca.symvar(e)
+                                    if x.name() in params)
 
     def _lookup_call(self, fn: dict, args: list[Any], i: int) -> Any:
         """A call of a function annotated __RailCoSim_uniformBSpline: an O(1) lookup."""
@@ -1977,7 +2174,7 @@ class Converter:
         self._check_parameters(params, calc, [res, ires], states)
         params = [p for p in params if p.value is not None]
         for p in params:  # consumed at build time (a subscript): a constant, not tunable
-            if p.name in getattr(self, "_folded", ()):
+            if p.name in self._folded:
                 p.structural = True
         return FlatModel(
             name=self.name,
@@ -2101,6 +2298,16 @@ class Converter:
             return self.ev(rel)
         if k == "discrete":
             return self._discrete_cond(v)
+        if k == "any_rise":
+            parts = []
+            for side in (v["lhs"], v["rhs"]):
+                c = self._event_cond(side)
+                parts.extend(c.parts if isinstance(c, _AnyRise) else [c])
+            parts = [p for p in parts if not (_is_num(p) and not p)]  # false never rises
+            if any(_is_num(p) for p in parts):
+                raise self.refuse("a when-condition vector with a constant true element",
+                                  self.name)
+            return _AnyRise(tuple(parts)) if len(parts) > 1 else parts[0]
         if k == "not":
             return self._not(self._event_cond(v))
         if k in ("and", "or"):
@@ -2117,6 +2324,8 @@ class Converter:
             raise self.refuse(f"a discrete update activated by '{k}'", where)
         trig = self._event_cond(body["trigger"])
         if body.get("guard") is not None and body["guard"] != body["trigger"]:
+            if isinstance(trig, _AnyRise):
+                raise self.refuse("a guarded when-condition vector", where)
             trig = self._and(trig, self._event_cond(body["guard"]))
         if _is_num(trig):
             raise self.refuse("a when-condition that is constant (initial(), terminal())", where)
@@ -2138,6 +2347,9 @@ class Converter:
         out: list[Reinit] = []
         index = {s.name: k for k, s in enumerate(states)}
         partitions: dict[int, list[_PartitionEq]] = {}  # clock -> its equations
+        #: when-equations of discrete Reals: (variable, condition, value, text, the new
+        #: values of other variables it reads, place)
+        real_clauses: list[tuple[int, Any, Any, str, dict[int, Any], str]] = []
         for eq in self.st["discrete_real_equations"]:
             where = self.where_node(eq["residual"])
             if (eq.get("activation") == "always" and self.clock_of) or \
@@ -2154,14 +2366,16 @@ class Converter:
                 new = dict(self.new_values)
             finally:
                 self.new_values = None
-            if len(new) != 1:
+            vi = self._when_target(eq["residual"], new)
+            if vi is None:
                 raise self.refuse("a when-equation that is not 'v = expression'", where)
-            (vi, tgt), = new.items()
-            value = _solve_for(r, tgt)
+            value = _solve_for(r, new[vi])
             if value is None:
                 raise self.refuse("a when-equation that is not 'v = expression'", where)
             text = f"when ... then {self._eq_text(eq['residual'])}"
-            out.append(Reinit(index[self.sym[vi].name()], ca.SX(cond), value, text))
+            reads = {t: sym for t, sym in new.items() if t != vi}
+            real_clauses.append((vi, cond, value, text, reads, where))
+        out.extend(self._resolve_real_clauses(real_clauses, index))
         for vi, node in self.clocked_values.items():
             where = self.where_node(node)
             clock, r, new = self._partition_equation(node, where, target=vi)
@@ -2216,7 +2430,9 @@ class Converter:
                                   "variable in every branch", where)
             # when/elsewhen: the first branch has priority -> applied last
             for branch in reversed(owner["branches"]):
-                cond = ca.SX(self._activation(branch.get("activation"), where))
+                cond = self._activation(branch.get("activation"), where)
+                if not isinstance(cond, _AnyRise):
+                    cond = ca.SX(cond)
                 for vi, entry in zip(targets, branch["values"], strict=True):
                     var = self.variables[vi]
                     if self.dims(var["value_type"]):
@@ -2264,8 +2480,61 @@ class Converter:
         for vi, cond, value, text, _ in clauses:
             if subs_from:
                 value = ca.substitute(value, ca.vertcat(*subs_from), ca.vertcat(*subs_to))
-            out.append(Reinit(index[self.variables[vi]["name"]], cond, value, text))
+            out.append(self._reinit(index[self.variables[vi]["name"]], cond, value, text))
         return out
+
+    def _when_target(self, residual: int, new: dict[int, Any]) -> int | None:
+        """The variable a when-equation ``v = expression`` assigns: the only new value it
+        holds, or else its left-hand side."""
+        if len(new) == 1:
+            return next(iter(new))
+        (kind, body), = self.nodes[residual].items()
+        if kind == "binary" and body.get("operator") == "subtract":
+            (lk, lb), = self.nodes[body["lhs"]].items()
+            if lk == "coordinate" and isinstance(lb, dict):
+                vi = lb.get("discrete_real")
+                if isinstance(vi, int) and vi in new:
+                    return vi
+        return None
+
+    def _resolve_real_clauses(self, clauses: list[tuple[int, Any, Any, str, dict[int, Any],
+                                                        str]],
+                              index: dict[str, int]) -> list[Reinit]:
+        """The when-updates of discrete Reals, each new value another one reads replaced by
+        that variable's value after the event (its update where its clause fires, else its
+        held value), in dependency order; a cycle is refused."""
+        by_var: dict[int, list[int]] = {}
+        for k, c in enumerate(clauses):
+            by_var.setdefault(c[0], []).append(k)
+        values = {k: c[2] for k, c in enumerate(clauses)}
+        after: dict[int, Any] = {}  # variable -> its value after the event
+        pending = set(values)
+        while pending:
+            ready = [k for k in pending
+                     if all(t in after for t in clauses[k][4])]
+            if not ready:
+                k = min(pending)
+                missing = [t for t in clauses[k][4] if t not in by_var]
+                names = sorted(self.variables[t]["name"] for t in (missing or clauses[k][4]))
+                what = ("the new value of " + ", ".join(names) + ", which no when-equation "
+                        "assigns") if missing else ("when-equations reading each other's new "
+                                                    "values (a cycle; use pre())")
+                raise self.refuse(what, clauses[k][5])
+            for k in sorted(ready):
+                reads = clauses[k][4]
+                if reads:
+                    values[k] = ca.substitute(ca.SX(values[k]),
+                                              ca.vertcat(*reads.values()),
+                                              ca.vertcat(*[after[t] for t in reads]))
+                pending.discard(k)
+            for vi, ks in by_var.items():
+                if vi not in after and all(k not in pending for k in ks):
+                    held = ca.SX(self.sym[vi])
+                    for k in ks:
+                        held = ca.if_else(self._fires(clauses[k][1]), values[k], held)
+                    after[vi] = held
+        return [self._reinit(index[self.sym[c[0]].name()], c[1], values[k], c[3])
+                for k, c in enumerate(clauses)]
 
     def _reads_pre_of(self, root: int, variables: dict[int, int]) -> bool:
         """Does the expression ``root`` read pre(v) of one of ``variables``?"""
@@ -2362,8 +2631,19 @@ class Converter:
     def _fires(self, cond: Any) -> Any:
         """True at the event where ``cond`` (of switches) becomes true: the firing of a
         when-clause or a clock tick, as rcs_event decides it."""
+        if isinstance(cond, _AnyRise):
+            out = self._fires(cond.parts[0])
+            for p in cond.parts[1:]:
+                out = ca.logic_or(out, self._fires(p))
+            return out
         cond = ca.SX(cond)
         return ca.logic_and(cond, ca.logic_not(ca.SX(self._pre_of(cond))))
+
+    def _reinit(self, state: int, cond: Any, value: Any, text: str) -> Reinit:
+        """The update of held state ``state`` to ``value`` where ``cond`` fires."""
+        if isinstance(cond, _AnyRise):
+            return Reinit(state, cond.level(), ca.SX(value), text, fires=self._fires(cond))
+        return Reinit(state, ca.SX(cond), value, text)
 
     def _partition_equation(self, node: int, where: str, target: int | None = None
                             ) -> tuple[int, list[Any], dict[tuple[int, int], Any]]:
@@ -2596,7 +2876,10 @@ class Converter:
                                   self.where_node(body["value"]))
             trig = self._event_cond(act["trigger"])
             guard = self._event_cond(act["guard"]) if act.get("guard") != act["trigger"] else True
-            cond = self._and(trig, guard)
+            if isinstance(trig, _AnyRise) and guard is not True:
+                raise self.refuse("a guarded when-condition vector",
+                                  self.where_node(body["value"]))
+            cond = trig if isinstance(trig, _AnyRise) else self._and(trig, guard)
             if _is_num(cond):
                 raise self.refuse("a when-condition that is constant",
                                   self.where_node(body["value"]))
@@ -2609,7 +2892,7 @@ class Converter:
                 raise self.refuse("reinit with an array value", self.where_node(body["value"]))
             text = (f"when {self._cond_text(act['trigger'])} then "
                     f"reinit({var['name']}, {self._text(body['value'])})")
-            out.append(Reinit(index[var["name"]], ca.SX(cond), ca.SX(value), text))
+            out.append(self._reinit(index[var["name"]], cond, ca.SX(value), text))
         return out
 
     def _cond_text(self, c: int, negate: bool = False) -> str:
