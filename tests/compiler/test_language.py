@@ -195,3 +195,23 @@ def test_if_expression_between_record_values(tmp_path):
     away = np.abs(res["time"] - np.log(2)) > 0.011
     expected = np.where(x < 0.5, 3 * x, 6 * x)
     assert np.max(np.abs(res["a"] - expected)[away]) < 1e-8
+
+
+def test_loops_inside_if_branches_of_functions(tmp_path):
+    """rumoca 0.10.2 refuses an if-statement whose branch holds a loop; the front end
+    predicates it (function_branches). Against np.interp, a loop count and a polynomial;
+    ``Real p = poly(c, time)`` beside a state is the binding rumoca miscounted."""
+    fmu = build_fmu("Language.LoopsInBranches", [LANGUAGE], tmp_path, frontend="rumoca").fmu
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.01,
+                       relative_tolerance=1e-10, output=["y", "k", "p", "s"])
+    t = res["time"]
+    xs, ys = [0, 0.5, 1.5, 2, 3], [1, 3, -1, 0, 2]
+    assert np.max(np.abs(res["y"] - np.interp(4 * t - 0.5, xs, ys))) < 1e-12
+    x = 20 * t - 1
+    k = np.where(x > 0, np.ceil(np.log2(np.maximum(x, 1e-300)) - 1e-12).clip(min=0), -1)
+    exact = np.abs(np.log2(np.maximum(x, 1e-300)) - np.round(np.log2(np.maximum(x, 1e-300))))
+    away = exact > 1e-9
+    assert np.all((res["k"] == k)[away])
+    assert np.max(np.abs(res["p"] - (1 - 2 * t + 0.5 * t**2 + 0.25 * t**3))) < 1e-12
+    s = t - t**2 + t**3 / 6 + t**4 / 16
+    assert np.max(np.abs(res["s"] - s)) < 1e-8

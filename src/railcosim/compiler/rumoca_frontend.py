@@ -38,7 +38,7 @@ import casadi as ca
 import numpy as np
 
 from . import pymoca_workarounds as wa
-from . import quotients, tables
+from . import source_rewrites, tables
 from .errors import BuildError, ModelicaSyntaxError, StructuralError, UnsupportedModelicaError
 from .frontend import RELATIONS, Assertion, FlatModel, Reinit, Relation, Scalar
 from .lookup import ANNOTATION as LOOKUP_ANNOTATION
@@ -139,7 +139,7 @@ def _cache_env(cache: Path) -> Iterator[Path]:
     """rumoca writes a parse cache under $XDG_CACHE_HOME/rumoca: point it into our cache
     (yielded: the folder used). rumoca would also read the libraries on $MODELICAPATH by
     itself: the front end hands it the roots (``library.py``, possibly overlaid, see
-    ``quotients``), so the variable is cleared while rumoca runs."""
+    ``source_rewrites``), so the variable is cleared while rumoca runs."""
     old = os.environ.get("XDG_CACHE_HOME")
     old_path = os.environ.pop("MODELICAPATH", None)
     try:
@@ -322,12 +322,12 @@ def export_dae(
 
     def restored(err: BuildError) -> BuildError:
         if overlay.back:
-            err.args = (quotients.restore_paths(str(err), overlay.back),)
+            err.args = (source_rewrites.restore_paths(str(err), overlay.back),)
         return err
 
     with _cache_env(cache) as used:
         # mod/rem/div written out by their definitions (rumoca 0.10.2 loses their equations)
-        overlay = quotients.overlay_roots(entry, roots, used)
+        overlay = source_rewrites.overlay_roots(entry, roots, used)
         entry, roots = overlay.entry, overlay.roots
         try:
             session = _session(rumoca, roots)
@@ -345,7 +345,7 @@ def export_dae(
     dae = json.loads(text)
     smap = dae.pop("source_map", {}) or {}
     dae["_files"] = {
-        int(fid): (quotients.restore_paths(path, overlay.back), _line_starts(content))
+        int(fid): (source_rewrites.restore_paths(path, overlay.back), _line_starts(content))
         for fid, path, content in smap.get("files", [])
     }
     validate(dae, model_name)

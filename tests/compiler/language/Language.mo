@@ -207,4 +207,66 @@ package Language "Test models: language constructs, supported or refused"
   equation
     der(x) = -x;
   end ElementAssignments;
+  function lookup "Linear interpolation in (xs, ys), clamped: a for loop inside an else-branch"
+    input Real xs[:] "abscissae, ascending";
+    input Real ys[size(xs, 1)] "ordinates";
+    input Real x "argument";
+    output Real y "value";
+  protected
+    Integer n = size(xs, 1) "points";
+  algorithm
+    if x <= xs[1] then
+      y := ys[1];
+    elseif x >= xs[n] then
+      y := ys[n];
+    else
+      y := ys[1];
+      for i in 1:n - 1 loop
+        if x >= xs[i] and x < xs[i + 1] then
+          y := ys[i] + (ys[i + 1] - ys[i])*(x - xs[i])/(xs[i + 1] - xs[i]);
+        end if;
+      end for;
+    end if;
+  end lookup;
+  function halvings "How often x > 1 halves until it is at most 1 (a while loop in a branch); -1 for x <= 0"
+    input Real x "argument";
+    output Real k "halvings";
+  protected
+    Real r "remainder";
+    Integer n "iterations (rumoca 0.10.2 needs a bounded while loop)";
+  algorithm
+    r := x;
+    n := 0;
+    if x > 0 then
+      k := 0;
+      while r > 1 and n < 60 loop
+        r := r/2;
+        k := k + 1;
+        n := n + 1;
+      end while;
+    else
+      k := -1;
+    end if;
+  end halvings;
+  function poly "p(x) = c[1] + c[2] x + ... (Horner)"
+    input Real c[:] "coefficients";
+    input Real x "argument";
+    output Real y "value";
+  algorithm
+    y := 0;
+    for i in size(c, 1):-1:1 loop
+      y := y*x + c[i];
+    end for;
+  end poly;
+  model LoopsInBranches "functions with loops inside if-branches; a call binding with an array argument beside a state"
+    parameter Real xs[5] = {0, 0.5, 1.5, 2, 3} "abscissae";
+    parameter Real ys[5] = {1, 3, -1, 0, 2} "ordinates";
+    parameter Real c[4] = {1, -2, 0.5, 0.25} "coefficients";
+    Real y = lookup(xs, ys, 4*time - 0.5) "the table, clamped";
+    Real k = halvings(20*time - 1) "halvings";
+    Real p = poly(c, time) "1 - 2 t + 0.5 t^2 + 0.25 t^3";
+    Real s(start = 0, fixed = true) "integral of p";
+  equation
+    der(s) = p;
+  end LoopsInBranches;
 end Language;

@@ -1,4 +1,4 @@
-"""mod/rem/div written out for rumoca (railcosim.compiler.quotients): the text rewrite,
+"""mod/rem/div written out for rumoca (railcosim.compiler.source_rewrites): the text rewrite,
 and the overlay of a library root. Values of the rewritten calls: test_builtins."""
 
 from __future__ import annotations
@@ -8,7 +8,8 @@ import pytest
 from fmpy import simulate_fmu
 
 from railcosim.compiler import build_fmu
-from railcosim.compiler.quotients import overlay_roots, restore_paths, rewrite
+from railcosim.compiler.source_rewrites import overlay_roots, restore_paths
+from railcosim.compiler.source_rewrites import rewrite_quotients as rewrite
 
 
 def _value(expr: str, **env: float) -> float:
@@ -108,3 +109,70 @@ def test_a_model_from_the_library_path_with_mod_builds_and_runs(tmp_path, monkey
     t = res["time"]
     away = np.abs(t * 4 - np.round(t * 4)) > 1e-6
     assert np.max(np.abs(res["y"] - np.mod(t, 0.25))[away]) < 1e-12
+
+
+BRANCHY = """function f "a loop in a branch"
+  input Real x;
+  output Real y;
+protected
+  Integer k;
+algorithm
+  if x > 0 then
+    y := 0;
+    for i in 1:3 loop
+      y := y + i*x;
+    end for;
+  else
+    y := -x; // a comment
+  end if;
+end f;
+model After "its line must not move"
+  Real z = 1;
+end After;
+"""
+
+
+def test_a_loop_in_a_branch_is_predicated_keeping_the_lines():
+    from railcosim.compiler.function_branches import rewrite_function_branches
+
+    text, n = rewrite_function_branches(BRANCHY)
+    assert n == 1
+    assert text.count("\n") == BRANCHY.count("\n")
+    assert text.splitlines()[-3] == 'model After "its line must not move"'
+    assert "protected Boolean _rcs_b1, _rcs_b2" in text
+    assert "_rcs_b1 := (x > 0);" in text and "_rcs_b2 := not _rcs_b1;" in text
+    assert "y := if _rcs_b2 then (-x) else y;" in text
+    assert "for i in 1:3 loop y := if _rcs_b1 then (y + i*x) else y; end for;" in text
+
+
+def test_functions_with_return_or_without_loops_in_branches_are_left_alone():
+    from railcosim.compiler.function_branches import rewrite_function_branches
+
+    with_return = BRANCHY.replace("    y := -x; // a comment\n", "    y := -x;\n    return;\n")
+    assert rewrite_function_branches(with_return) == (with_return, 0)
+    plain = BRANCHY.replace("    for i in 1:3 loop\n      y := y + i*x;\n    end for;\n", "")
+    assert rewrite_function_branches(plain) == (plain, 0)
+
+
+def test_call_bindings_get_a_zero_sum_only_where_the_call_is_the_whole_binding():
+    from railcosim.compiler.function_branches import rewrite_call_bindings
+
+    src = ('  Real y = f(c, time) "d";\n  parameter Real p = f(c);\n  Real w = f(c) + 1;\n'
+           '  Real v(start = 1) = g(x, {1, 2});\n  String s = "Real q = f(c);";\n'
+           '  Boolean b = h(c);\n  Real a[2] = k(c);\n')
+    text, n = rewrite_call_bindings(src)
+    assert n == 2
+    assert '  Real y = 0 + f(c, time) "d";' in text and "Real v(start = 1) = 0 + g(" in text
+    for kept in ("parameter Real p = f(c);", "Real w = f(c) + 1;", '"Real q = f(c);"',
+                 "Boolean b = h(c);", "Real a[2] = k(c);"):
+        assert kept in text
+
+
+def test_a_rewrite_that_breaks_the_syntax_is_dropped(monkeypatch):
+    from railcosim.compiler import source_rewrites
+
+    monkeypatch.setattr(source_rewrites, "rewrite_call_bindings",
+                        lambda t: (t.replace("end", "ned"), 1))
+    src = "model M\n  Real x = mod(time, 2);\nend M;\n"
+    text, n = source_rewrites.rewrite_source(src)
+    assert n == 1 and "ned" not in text and "integer(" in text

@@ -1,35 +1,45 @@
-"""``mod``/``rem``/``div`` written out by their definitions before rumoca reads the sources.
+"""Source rewrites before rumoca reads the sources: constructs rumoca 0.10.2 cannot
+export, written as equivalent Modelica it can.
 
-rumoca 0.10.2 exports a call of ``mod``, ``rem`` or ``div`` whose arguments are not literal
-constants with dangling expression references (the equation that holds it is lost), so the
-front end rewrites each call in the source text, by the definitions of the Modelica
-Language Specification 3.6, section 3.7.2 (``floor`` and ``integer`` are
-event-generating like the three functions, so events stay where they were):
+1. ``mod``/``rem``/``div`` (below): exported with dangling expression references when
+   their arguments are not literal constants (the equation that holds one is lost).
+2. Loops inside if-branches of functions, predicated (``function_branches``).
+3. A function call as the whole binding of a Real/Integer declaration, which rumoca
+   counts once per element of an array argument (``function_branches``).
+
+Each rewrite is textual but careful (strings, comments and quoted identifiers skipped;
+anything unusual left for rumoca to report) and keeps every line where it was, so the
+places in error messages stay right. A rewritten file that no longer parses is used as
+it was (never a broken library). Files that need no rewrite are read where they are; the
+others are written, rewritten, into an overlay of their root (:func:`overlay_roots`,
+cached by the identity of every file of the root), whose paths :func:`restore_paths`
+maps back in messages.
+
+**mod, rem, div** are written by the definitions of the Modelica Language Specification
+3.6, section 3.7.2 (``floor`` and ``integer`` are event-generating like the three
+functions, so events stay where they were):
 
 * ``mod(x, y) = x - floor(x/y)*y``
 * ``div(x, y)`` = the algebraic quotient with its fractional part discarded
 * ``rem(x, y) = x - div(x, y)*y``
 
 ``floor`` is written as ``integer()``, whose result is Integer: ``mod(i, j)`` of two
-Integers stays an Integer (``i - integer(i/j)*j``), and of Reals a Real.
-
-The rewrite is textual but careful: strings, comments and quoted identifiers are
-skipped, a call needs two positional arguments (anything else is left for rumoca to
-report), a name declared as a class of its own in the sources (a user function ``mod``)
-is not touched, and every line keeps its number (the copies of an argument are put on one
-line), so the places in error messages stay right. Files that need no rewrite are read
-where they are; the others are copied, rewritten, into an overlay of their root (see
-:func:`overlay_roots`), whose paths :func:`restore_paths` maps back in messages.
+Integers stays an Integer (``i - integer(i/j)*j``), and of Reals a Real. A call needs two
+positional arguments, and a name declared as a class of its own in the sources (a user
+function ``mod``) is not touched.
 """
 
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import re
 import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from .function_branches import rewrite_call_bindings, rewrite_function_branches
 
 NAMES = ("mod", "rem", "div")
 _QUICK = re.compile(r"\b(?:mod|rem|div)\s*\(")
@@ -126,7 +136,7 @@ def _replacement(name: str, a: str, b: str) -> str:
     return f"(({a}) - {_quotient(q)}*({b}))"
 
 
-def rewrite(text: str, skip: frozenset[str] = frozenset()) -> tuple[str, int]:
+def rewrite_quotients(text: str, skip: frozenset[str] = frozenset()) -> tuple[str, int]:
     """``text`` with its calls of mod/rem/div (less those in ``skip``) written out; and
     the number of calls rewritten. Nested calls are rewritten from the inside out."""
     if not _QUICK.search(text):
@@ -157,8 +167,8 @@ def rewrite(text: str, skip: frozenset[str] = frozenset()) -> tuple[str, int]:
             if parsed is not None and len(parsed[0]) == 2 and not any(
                     _is_named(a) for a in parsed[0]):
                 (a_raw, b_raw), after = parsed
-                a_in, na = rewrite(a_raw, skip)
-                b_in, nb = rewrite(b_raw, skip)
+                a_in, na = rewrite_quotients(a_raw, skip)
+                b_in, nb = rewrite_quotients(b_raw, skip)
                 if a_in.strip() and b_in.strip():
                     # the copies of the arguments on one line; the line breaks of the call
                     # follow it, so the lines after it keep their numbers
@@ -195,58 +205,104 @@ def _mo_files(root: Path) -> list[Path]:
     return sorted(p for p in root.rglob("*") if p.suffix == ".mo" or p.name == "package.order")
 
 
+def _rewriter_id() -> str:
+    """The rewrites' own identity (part of the overlay cache key): a changed rewrite
+    never reuses an overlay written by another."""
+    h = hashlib.sha256()
+    for mod in (Path(__file__), Path(__file__).with_name("function_branches.py")):
+        h.update(mod.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def _parses(text: str) -> bool:
+    import rumoca
+
+    return not [d for d in rumoca.validate_source(text) if d.rule == "syntax-error"]
+
+
+def rewrite_source(text: str, skip: frozenset[str] = frozenset()) -> tuple[str, int]:
+    """``text`` with the three rewrites applied, and how many places were rewritten. A
+    rewrite whose result does not parse (where the original did) is dropped."""
+    total = 0
+    for step in (lambda t: rewrite_quotients(t, skip), rewrite_function_branches,
+                 rewrite_call_bindings):
+        new, n = step(text)
+        if n and (_parses(new) or not _parses(text)):
+            text, total = new, total + n
+    return text, total
+
+
 def overlay_roots(entry: Path, roots: list[Path], cache: Path) -> Overlay:
     """``entry`` and ``roots`` with every root (and the entry file, when it is outside
-    them) that holds a call of mod/rem/div replaced by an overlay under ``cache``: the
+    them) that holds something to rewrite replaced by an overlay under ``cache``: the
     same tree of .mo files, the rewritten ones written there and the others hard-linked
-    (copied across file systems)."""
+    (copied across file systems). Which files a root needs rewritten is cached by the
+    identity (path, size, modification time, inode) of all its files: a file edited or
+    replaced since gives a new overlay, never a stale one."""
     result = Overlay(entry, list(dict.fromkeys(roots)))
     units: list[tuple[Path, list[Path]]] = [(r, _mo_files(r)) for r in result.roots]
     if not any(entry.resolve().is_relative_to(r.resolve()) for r in roots):
         units.append((entry.parent, [entry]))
-    texts = {f: f.read_text(encoding="utf-8", errors="replace") for _, fs in units for f in fs
-             if f.suffix == ".mo"}
-    skip = declared_names(list(texts.values()))
+    base = cache / "source-rewrites"
     for root, files in units:
-        new = {f: rewrite(texts[f], skip) for f in files if f in texts and _QUICK.search(texts[f])}
-        new = {f: t for f, t in new.items() if t[1]}
-        if not new:
-            continue
-        # the overlay's name covers every file's identity (a file replaced or edited since
-        # gives a new overlay, never a stale one) and the rewritten texts
-        digest = hashlib.sha256(str(root.resolve()).encode())
+        digest = hashlib.sha256(f"{_rewriter_id()}|{root.resolve()}".encode())
         for f in files:
             st = f.stat()
             digest.update(f"{f}|{st.st_size}|{st.st_mtime_ns}|{st.st_ino}".encode())
-            if f in new:
-                digest.update(new[f][0].encode())
-        target = cache / "quotient-overlay" / digest.hexdigest()[:24]
-        if not target.is_dir():
-            tmp = target.with_name(f"{target.name}.{os.getpid()}.tmp")
-            shutil.rmtree(tmp, ignore_errors=True)
-            for f in files:
-                dst = tmp / f.relative_to(root)
-                dst.parent.mkdir(parents=True, exist_ok=True)
-                if f in new:
-                    dst.write_text(new[f][0], encoding="utf-8")
-                    continue
-                # a hard link (or a copy): rumoca resolves symbolic links and would then
-                # read the neighbours of the original file, not the overlay's
-                try:
-                    os.link(f, dst)
-                except OSError:
-                    shutil.copyfile(f, dst)
+        key = digest.hexdigest()[:24]
+        target, marker = base / key, base / f"{key}.json"
+        count = None
+        if marker.is_file():
             try:
-                tmp.rename(target)
-            except OSError:  # another build made it meanwhile
-                shutil.rmtree(tmp, ignore_errors=True)
-        result.rewritten += sum(c for _, c in new.values())
+                count = int(json.loads(marker.read_text())["rewritten"])
+            except (OSError, ValueError, KeyError):
+                count = None
+        if count is None or (count and not target.is_dir()):
+            count = _build_overlay(root, files, target)
+            base.mkdir(parents=True, exist_ok=True)
+            tmp = marker.with_name(f"{marker.name}.{os.getpid()}.tmp")
+            tmp.write_text(json.dumps({"root": str(root), "rewritten": count}))
+            tmp.replace(marker)
+        if not count:
+            continue
+        result.rewritten += count
         result.back[str(target)] = str(root)
         if root in result.roots:
             result.roots[result.roots.index(root)] = target
         if entry.resolve().is_relative_to(root.resolve()):
             result.entry = target / entry.resolve().relative_to(root.resolve())
     return result
+
+
+def _build_overlay(root: Path, files: list[Path], target: Path) -> int:
+    """Rewrite the files of ``root`` into ``target`` (none written when nothing needs a
+    rewrite); the number of places rewritten."""
+    texts = {f: f.read_text(encoding="utf-8", errors="replace") for f in files
+             if f.suffix == ".mo"}
+    skip = declared_names(list(texts.values()))
+    new = {f: rewrite_source(t, skip) for f, t in texts.items()}
+    new = {f: t for f, t in new.items() if t[1]}
+    if not new:
+        return 0
+    tmp = target.with_name(f"{target.name}.{os.getpid()}.tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    for f in files:
+        dst = tmp / f.relative_to(root)
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        if f in new:
+            dst.write_text(new[f][0], encoding="utf-8")
+            continue
+        # a hard link (or a copy): rumoca resolves symbolic links and would then read
+        # the neighbours of the original file, not the overlay's
+        try:
+            os.link(f, dst)
+        except OSError:
+            shutil.copyfile(f, dst)
+    try:
+        tmp.rename(target)
+    except OSError:  # another build made it meanwhile
+        shutil.rmtree(tmp, ignore_errors=True)
+    return sum(c for _, c in new.values())
 
 
 def restore_paths(text: str, back: dict[str, str]) -> str:
