@@ -24,7 +24,6 @@ def test_component_redeclare_replaces_the_component(tmp_path):
     ("model", "words"),
     [
         ("WhileLoop", "function statement"),  # a function with a while loop
-        ("AlgorithmInModel", "algorithm"),  # an algorithm section in a model
         ("LoopBounds", "algorithm"),  # a for loop bounded by size() in an algorithm
     ],
 )
@@ -215,3 +214,29 @@ def test_loops_inside_if_branches_of_functions(tmp_path):
     assert np.max(np.abs(res["p"] - (1 - 2 * t + 0.5 * t**2 + 0.25 * t**3))) < 1e-12
     s = t - t**2 + t**3 / 6 + t**4 / 16
     assert np.max(np.abs(res["s"] - s)) < 1e-8
+
+
+def test_algorithm_sections_of_models_become_the_equations_of_their_final_values(tmp_path):
+    """Straight-line assignments and if-statements (rumoca 0.10.2 refuses two outputs and
+    conditional reassignment): ``y := 2 x; z := y + 1`` and the ``Language.Branchy``
+    section against closed forms (x = exp(-t)), with the events of its relations."""
+    fmu = build_fmu("Language.AlgorithmInModel", [LANGUAGE], tmp_path, frontend="rumoca").fmu
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.1, output=["x", "y", "z"])
+    x = np.exp(-res["time"])
+    assert np.max(np.abs(res["y"] - 2 * x)) < 1e-8
+    assert np.max(np.abs(res["z"] - (2 * x + 1))) < 1e-8
+    fmu = build_fmu("Language.Branchy", [LANGUAGE], tmp_path, frontend="rumoca").fmu
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.01,
+                       relative_tolerance=1e-10, output=["x", "z", "k", "n"])
+    t = res["time"]
+    x = np.exp(-t)
+    y = 2 * x
+    z = np.where(y > 1.5, y - 1.5, 0.0) + 1
+    k = np.where(y > 1.5, 1, np.where(y > 1, 0, -1))
+    away = (np.abs(y - 1.5) > 1e-6) & (np.abs(y - 1) > 1e-6)
+    assert np.max(np.abs(res["x"] - x)) < 1e-8
+    assert np.max(np.abs(res["z"] - z)[away]) < 1e-8
+    assert np.all((res["k"] == k)[away])
+    # n counts the events of the relations: k falls from 1 to 0 at y = 1.5 (t = ln(4/3))
+    # and to -1 at y = 1 (t = ln 2); n = pre(n) + 1 in a when-equation on k's change
+    assert res["n"][-1] == 2

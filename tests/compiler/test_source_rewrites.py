@@ -176,3 +176,28 @@ def test_a_rewrite_that_breaks_the_syntax_is_dropped(monkeypatch):
     src = "model M\n  Real x = mod(time, 2);\nend M;\n"
     text, n = source_rewrites.rewrite_source(src)
     assert n == 1 and "ned" not in text and "integer(" in text
+
+
+def test_model_algorithms_are_rewritten_only_in_the_forms_that_keep_their_meaning():
+    from railcosim.compiler.model_algorithms import rewrite_model_algorithms
+
+    ok = "model M\n  Real a, b;\nalgorithm\n  a := 2*time;\n  b := a;\n  b := b + 1e-3;\nend M;\n"
+    text, n = rewrite_model_algorithms(ok)
+    assert n == 1 and text.count("\n") == ok.count("\n")
+    assert "equation a = (2 * time); b = ((a) + 1e-3);" in text
+    left = [
+        # read before the section assigns it (its start value there)
+        "model M\n  Real a, b;\nalgorithm\n  a := b + 1;\n  b := 2;\nend M;\n",
+        # unassigned on a path
+        "model M\n  Real a;\nalgorithm\n  if time > 1 then\n    a := 1;\n  end if;\nend M;\n",
+        # when, loops, subscripted targets, initial algorithm, functions
+        "model M\n  Real a;\nalgorithm\n  when time > 1 then\n    a := 1;\n  end when;\nend M;\n",
+        "model M\n  Real a;\nalgorithm\n  a := 0;\n  for i in 1:3 loop\n    a := a + i;\n"
+        "  end for;\nend M;\n",
+        "model M\n  Real a[2];\nalgorithm\n  a[1] := 1;\n  a[2] := 2;\nend M;\n",
+        "model M\n  Real a;\ninitial algorithm\n  a := 1;\nequation\n  der(a) = 0;\nend M;\n",
+        "function f\n  input Real x;\n  output Real y;\nalgorithm\n  y := x;\n  y := y + 1;\n"
+        "end f;\n",
+    ]
+    for src in left:
+        assert rewrite_model_algorithms(src) == (src, 0), src

@@ -30,7 +30,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-_TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*|\S")
+_TOKEN = re.compile(r"\d+(?:\.\d*)?(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?"
+                    r"|[A-Za-z_][A-Za-z0-9_]*|:=|<=|>=|==|<>|\.[*/+^-]|\S")
 #: ``target := value;`` with a (possibly subscripted) name as the target
 _ASSIGN = re.compile(r"^(?P<target>[A-Za-z_][\w.]*\s*(?:\[[^\]]*\])?)\s*:=(?P<rhs>.*);$", re.S)
 #: scalar Real/Integer/Boolean declarations of a function (no binding, no dimensions)
@@ -182,8 +183,8 @@ class _Parser:
             elif depth == 0 and tt == ";":
                 self.pos = j + 1
                 return _Stmt("simple", start, self.toks[j].end)
-            elif depth == 0 and tt in ("end", "then", "loop", "elseif", "else", "algorithm",
-                                       "equation", "protected", "public"):
+            elif depth == 0 and tt in ("end", "loop", "algorithm", "equation", "protected",
+                                       "public"):  # (then/else: an if-expression)
                 raise _Unparsable
             j += 1
         raise _Unparsable

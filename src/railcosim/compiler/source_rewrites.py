@@ -6,6 +6,8 @@ export, written as equivalent Modelica it can.
 2. Loops inside if-branches of functions, predicated (``function_branches``).
 3. A function call as the whole binding of a Real/Integer declaration, which rumoca
    counts once per element of an array argument (``function_branches``).
+4. Algorithm sections of models made of scalar assignments and if-statements, written as
+   the equations of their final values (``model_algorithms``).
 
 Each rewrite is textual but careful (strings, comments and quoted identifiers skipped;
 anything unusual left for rumoca to report) and keeps every line where it was, so the
@@ -40,6 +42,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .function_branches import rewrite_call_bindings, rewrite_function_branches
+from .model_algorithms import rewrite_model_algorithms
 
 NAMES = ("mod", "rem", "div")
 _QUICK = re.compile(r"\b(?:mod|rem|div)\s*\(")
@@ -209,7 +212,9 @@ def _rewriter_id() -> str:
     """The rewrites' own identity (part of the overlay cache key): a changed rewrite
     never reuses an overlay written by another."""
     h = hashlib.sha256()
-    for mod in (Path(__file__), Path(__file__).with_name("function_branches.py")):
+    here = Path(__file__)
+    for mod in (here, here.with_name("function_branches.py"),
+                here.with_name("model_algorithms.py")):
         h.update(mod.read_bytes())
     return h.hexdigest()[:16]
 
@@ -225,7 +230,7 @@ def rewrite_source(text: str, skip: frozenset[str] = frozenset()) -> tuple[str, 
     rewrite whose result does not parse (where the original did) is dropped."""
     total = 0
     for step in (lambda t: rewrite_quotients(t, skip), rewrite_function_branches,
-                 rewrite_call_bindings):
+                 rewrite_call_bindings, rewrite_model_algorithms):
         new, n = step(text)
         if n and (_parses(new) or not _parses(text)):
             text, total = new, total + n

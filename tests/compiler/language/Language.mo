@@ -269,4 +269,28 @@ package Language "Test models: language constructs, supported or refused"
   equation
     der(s) = p;
   end LoopsInBranches;
+  model Branchy "an algorithm section: reassignment in an if-statement, elseif, a value read back"
+    Real x(start = 1, fixed = true) "x = exp(-t)";
+    Real y "2 x";
+    Real z "y - 1.5 above 1.5, else 0; plus 1";
+    Integer k "1 above 1.5, 0 above 1, else -1";
+    Integer n(start = 0, fixed = true) "changes of k";
+  equation
+    der(x) = -x;
+    when change(k) then
+      n = pre(n) + 1;
+    end when;
+  algorithm
+    y := 2*x;
+    z := 0;
+    if y > 1.5 then
+      z := y - 1.5;
+      k := 1;
+    elseif y > 1 then
+      k := 0;
+    else
+      k := -1;
+    end if;
+    z := z + 1;
+  end Branchy;
 end Language;
