@@ -201,3 +201,31 @@ def test_model_algorithms_are_rewritten_only_in_the_forms_that_keep_their_meanin
     ]
     for src in left:
         assert rewrite_model_algorithms(src) == (src, 0), src
+
+
+def test_comments_inside_rewritten_statements_do_not_swallow_code():
+    """A guarded statement and an algorithm value are written on one line: a `//` comment
+    in them would comment out the rest (found in the MSL's Sources.mo); comments go."""
+    from railcosim.compiler.function_branches import rewrite_function_branches
+    from railcosim.compiler.model_algorithms import rewrite_model_algorithms
+
+    fn = BRANCHY.replace("    y := -x; // a comment\n",
+                         "    if x < -1 then // far left\n      y := 1;\n    else\n"
+                         "      y := -x;\n    end if;\n")
+    text, n = rewrite_function_branches(fn)
+    assert n == 1 and "far left" not in text and "if x < -1 then y := 1;" in text
+    alg = "model M\n  Real a;\nalgorithm\n  a := 2 + // the offset\n    time;\nend M;\n"
+    text, n = rewrite_model_algorithms(alg)
+    assert n == 1 and "a = (2 + time);" in text
+
+
+def test_classes_of_every_form_keep_function_algorithms_out_of_the_model_rewrite():
+    """`operator function '+'`, `function extends f`, quoted names: a function's algorithm
+    must never be taken for a model's (it was, before the class tracking knew them)."""
+    from railcosim.compiler.model_algorithms import rewrite_model_algorithms
+
+    src = ("operator record C\n  Real re;\n  encapsulated operator function '+'\n"
+           "    input C a;\n    output C c;\n  algorithm\n    c := a;\n  end '+';\nend C;\n"
+           "package P\n  redeclare function extends f\n  algorithm\n    y := 0;\n  end f;\n"
+           "end P;\n")
+    assert rewrite_model_algorithms(src) == (src, 0)

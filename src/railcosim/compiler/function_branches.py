@@ -209,7 +209,8 @@ class _Emitter:
         return name
 
     def one_line(self, a: int, b: int) -> str:
-        return " ".join(self.text[a:b].split())
+        """The text of ``[a, b)`` on one line, without its comments."""
+        return " ".join(_strip_comments(self.text[a:b]).split())
 
     def guarded(self, stmts: list[_Stmt], flag: str) -> str:
         out = []
@@ -219,10 +220,10 @@ class _Emitter:
                 inner = self.predicate(s, outer=flag)
                 out.append(inner)
             elif s.kind == "for":
-                head = " ".join(s.header.split())
+                head = " ".join(_strip_comments(s.header).split())
                 out.append(f"for {head} loop {self.guarded(s.body, flag)} end for;")
             elif s.kind == "while":
-                cond = " ".join(s.header.split())
+                cond = " ".join(_strip_comments(s.header).split())
                 run = f"{flag} and ({cond})" if flag else cond
                 out.append(f"while {run} loop {self.guarded(s.body, '')} end while;")
             elif flag:
@@ -244,7 +245,7 @@ class _Emitter:
         flags, sets, seen = [], [], []
         for cond, _ in s.branches:
             f = self.new_flag()
-            c = " ".join(cond.split())
+            c = " ".join(_strip_comments(cond).split())
             parts = ([outer] if outer else []) + [f"not {g}" for g in seen] + [f"({c})"]
             sets.append(f"{f} := {' and '.join(parts)};")
             flags.append(f)
@@ -274,16 +275,22 @@ def _functions(toks: list[_Tok]) -> list[tuple[int, int, int]]:
             continue
         if k + 1 >= len(toks):
             continue
-        name = toks[k + 1].text
+        first = k + 2 if toks[k + 1].text == "extends" else k + 1  # function extends f
+        if first >= len(toks):
+            continue
+        name = toks[first].text
         depth = 0
-        for j in range(k + 2, len(toks)):
+        for j in range(first + 1, len(toks)):
             tt = toks[j].text
+            if tt in ("model", "block", "package", "connector", "record") and toks[
+                    j - 1].text != "end":
+                break  # another class begins: this function has no algorithm
             if tt == "function" and toks[j - 1].text != "end":
                 depth += 1
             if tt == "end" and j + 1 < len(toks) and toks[j + 1].text == name and depth == 0:
                 break
             if tt == "algorithm" and depth == 0:
-                out.append((k + 1, j, -1))
+                out.append((first, j, -1))
                 break
     return out
 
@@ -320,8 +327,8 @@ def rewrite_function_branches(text: str) -> tuple[str, int]:
                     local = []
                     break  # an array or a record assigned in a branch: left for rumoca
                 local.append((s.start, s.end, f"{init} {body}" if init else body))
-            m = _ASSIGN.match(" ".join(text[s.start : s.end].split())) if s.kind == "simple" \
-                else None
+            m = (_ASSIGN.match(" ".join(_strip_comments(text[s.start : s.end]).split()))
+                 if s.kind == "simple" else None)
             if m:
                 defined.add(m.group("target").split("[")[0].strip())
         if not local:
@@ -438,3 +445,15 @@ def _inside(spans: list[tuple[int, int]], pos: int) -> bool:
 
     k = bisect.bisect_right(spans, (pos, float("inf"))) - 1
     return k >= 0 and spans[k][0] <= pos < spans[k][1]
+
+
+def _strip_comments(text: str) -> str:
+    """``text`` without its ``//`` and ``/* */`` comments (strings kept)."""
+    out, last = [], 0
+    for a, b in _quoted_spans(text):
+        if text[a] in "/":
+            out.append(text[last:a])
+            out.append(" ")
+            last = b
+    out.append(text[last:])
+    return "".join(out)

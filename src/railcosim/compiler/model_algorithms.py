@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import re
 
-from .function_branches import _ASSIGN, _Parser, _Stmt, _Unparsable, tokens
+from .function_branches import _ASSIGN, _Parser, _Stmt, _strip_comments, _Unparsable, tokens
 
 _CLASS_WORDS = ("model", "block", "class", "function", "record", "connector", "package",
                 "operator", "type")
@@ -83,7 +83,7 @@ def _execute(stmts: list[_Stmt], text: str, env: dict[str, str], later: set[str]
     keeps the equations short; its value goes to ``finals``."""
     for s in stmts:
         if s.kind == "simple":
-            m = _ASSIGN.match(" ".join(text[s.start : s.end].split()))
+            m = _ASSIGN.match(" ".join(_strip_comments(text[s.start : s.end]).split()))
             if not m or not _NAME.match(m.group("target").strip()):
                 raise _Abort
             target = m.group("target").strip()
@@ -133,7 +133,7 @@ def _top_level_once(stmts: list[_Stmt], text: str) -> frozenset[str]:
     def count(body: list[_Stmt], top: bool) -> None:
         for s in body:
             if s.kind == "simple":
-                m = _ASSIGN.match(" ".join(text[s.start : s.end].split()))
+                m = _ASSIGN.match(" ".join(_strip_comments(text[s.start : s.end]).split()))
                 if m:
                     v = m.group("target").strip()
                     counts[v] = counts.get(v, 0) + (1 if top else 2)
@@ -149,7 +149,7 @@ def _assigned(stmts: list[_Stmt], text: str) -> set[str]:
     out: set[str] = set()
     for s in stmts:
         if s.kind == "simple":
-            m = _ASSIGN.match(" ".join(text[s.start : s.end].split()))
+            m = _ASSIGN.match(" ".join(_strip_comments(text[s.start : s.end]).split()))
             if m:
                 out.add(m.group("target").strip())
         for _, body in s.branches:
@@ -171,9 +171,11 @@ def rewrite_model_algorithms(text: str) -> tuple[str, int]:
     while k < len(toks):
         t = toks[k].text
         prev = toks[k - 1].text if k else ""
-        if t in _CLASS_WORDS and prev not in ("end", ".", *_CLASS_WORDS) and k + 1 < len(toks) and (
-                re.match(r"[A-Za-z_]", toks[k + 1].text)) and toks[k + 1].text not in (
-                    "extends",):
+        nxt = toks[k + 1].text if k + 1 < len(toks) else ""
+        if t in _CLASS_WORDS and nxt in _CLASS_WORDS:
+            pass  # `operator function f`, `operator record R`: the second word counts
+        elif t in _CLASS_WORDS and prev not in ("end", ".") and re.match(r"[A-Za-z_']", nxt):
+            # (also `function extends f`: a class extension is a class of that kind)
             # `type X = ...;` and short class definitions close at once
             nxt2 = toks[k + 2].text if k + 2 < len(toks) else ""
             if nxt2 != "=":
