@@ -240,3 +240,46 @@ def test_algorithm_sections_of_models_become_the_equations_of_their_final_values
     # n counts the events of the relations: k falls from 1 to 0 at y = 1.5 (t = ln(4/3))
     # and to -1 at y = 1 (t = ln 2); n = pre(n) + 1 in a when-equation on k's change
     assert res["n"][-1] == 2
+
+
+def _hermite_reference(xs, ys, x):
+    """Cubic Hermite interpolation with centred slopes (0 at the ends), held outside:
+    value and derivative d/dx (NumPy, from the formula, independent of the model)."""
+    xs, ys = np.asarray(xs, float), np.asarray(ys, float)
+    n = len(xs)
+    m = np.zeros(n)
+    m[1:-1] = (ys[2:] - ys[:-2]) / (xs[2:] - xs[:-2])
+    y, dy = np.empty_like(x), np.zeros_like(x)
+    for k, v in enumerate(x):
+        if v <= xs[0]:
+            y[k] = ys[0]
+        elif v >= xs[-1]:
+            y[k] = ys[-1]
+        else:
+            i = np.searchsorted(xs, v, side="right") - 1
+            h = xs[i + 1] - xs[i]
+            t = (v - xs[i]) / h
+            h00, h10, h01, h11 = 2*t**3 - 3*t**2 + 1, t**3 - 2*t**2 + t, -2*t**3 + 3*t**2, t**3 - t**2
+            y[k] = h00 * ys[i] + h10 * h * m[i] + h01 * ys[i + 1] + h11 * h * m[i + 1]
+            d00, d10, d01, d11 = 6*t**2 - 6*t, 3*t**2 - 4*t + 1, -6*t**2 + 6*t, 3*t**2 - 2*t
+            dy[k] = (d00 * ys[i] + d01 * ys[i + 1]) / h + d10 * m[i] + d11 * m[i + 1]
+    return y, dy
+
+
+def test_a_c1_table_function_and_the_derivative_of_its_value(tmp_path):
+    """The C1 variant of a table function over parameter arrays: values and der() (index
+    reduction differentiates the function) against the formula in NumPy; the slope is
+    continuous at the nodes (C1) where the linear table's jumps."""
+    fmu = build_fmu("Language.C1Table", [LANGUAGE], tmp_path, frontend="rumoca").fmu
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.005,
+                       relative_tolerance=1e-10, output=["y", "slope"])
+    t = res["time"]
+    xs, ys = [0, 0.5, 1.5, 2, 3], [1, 3, -1, 0, 2]
+    y, dy = _hermite_reference(xs, ys, 4 * t - 0.5)
+    assert np.max(np.abs(res["y"] - y)) < 1e-12
+    away = np.min(np.abs((4 * t - 0.5)[:, None] - np.array(xs)[None, :]), axis=1) > 1e-9
+    assert np.max(np.abs(res["slope"] - 4 * dy)[away]) < 1e-9
+    # C1: the slope the model matches has no jump at the inner nodes
+    for node in xs[1:-1]:
+        _, d = _hermite_reference(xs, ys, np.array([node - 1e-9, node + 1e-9]))
+        assert abs(d[1] - d[0]) < 1e-6

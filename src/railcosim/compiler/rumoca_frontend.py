@@ -1037,6 +1037,18 @@ class Converter:
         pairs = [(ops[k], ops[k + 1]) for k in range(0, len(ops) - 1, 2)]
         fa = self.fn_asserts
         first = len(fa)
+        # conditions known at build time (a for-iterator, a parameter folded by rumoca):
+        # only the branch taken is evaluated, as Modelica does (`if i == 1 then 0 else
+        # y[i - 1]` must not read y[0] at i = 1)
+        for cond_id, val_id in pairs:
+            c = self.ev(cond_id, ctx)
+            if not _is_num(c):
+                break
+            if c:
+                return self.ev(val_id, ctx)
+        else:
+            return self.ev(ops[-1], ctx)
+        del fa[first:]  # the scan's asserts: evaluated again below
         result = self.ev(ops[-1], ctx)
         # asserts of functions called in a branch hold only where that branch is taken:
         # (branch, first, end) ranges of fn_asserts; branch None = the else part

@@ -293,4 +293,42 @@ package Language "Test models: language constructs, supported or refused"
     end if;
     z := z + 1;
   end Branchy;
+  function hermite "C1 interpolation in (xs, ys): cubic Hermite with centred slopes, held outside"
+    input Real xs[:] "abscissae, ascending";
+    input Real ys[size(xs, 1)] "ordinates";
+    input Real x "argument";
+    output Real y "value";
+  protected
+    Integer n = size(xs, 1) "points";
+    Real m0 "slope at the left point";
+    Real m1 "slope at the right point";
+    Real h "interval";
+    Real t "position in the interval";
+  algorithm
+    if x <= xs[1] then
+      y := ys[1];
+    elseif x >= xs[n] then
+      y := ys[n];
+    else
+      y := ys[1];
+      for i in 1:n - 1 loop
+        if x >= xs[i] and x < xs[i + 1] then
+          h := xs[i + 1] - xs[i];
+          m0 := if i == 1 then 0 else (ys[i + 1] - ys[i - 1])/(xs[i + 1] - xs[i - 1]);
+          m1 := if i == n - 1 then 0 else (ys[i + 2] - ys[i])/(xs[i + 2] - xs[i]);
+          t := (x - xs[i])/h;
+          y := (2*t^3 - 3*t^2 + 1)*ys[i] + (t^3 - 2*t^2 + t)*h*m0
+               + (-2*t^3 + 3*t^2)*ys[i + 1] + (t^3 - t^2)*h*m1;
+        end if;
+      end for;
+    end if;
+  end hermite;
+  model C1Table "a C1 table function over parameter arrays and der() of its value"
+    parameter Real xs[5] = {0, 0.5, 1.5, 2, 3} "abscissae";
+    parameter Real ys[5] = {1, 3, -1, 0, 2} "ordinates";
+    Real y = hermite(xs, ys, 4*time - 0.5) "the table";
+    Real slope "der(y)";
+  equation
+    slope = der(y);
+  end C1Table;
 end Language;
