@@ -259,9 +259,11 @@ def _hermite_reference(xs, ys, x):
             i = np.searchsorted(xs, v, side="right") - 1
             h = xs[i + 1] - xs[i]
             t = (v - xs[i]) / h
-            h00, h10, h01, h11 = 2*t**3 - 3*t**2 + 1, t**3 - 2*t**2 + t, -2*t**3 + 3*t**2, t**3 - t**2
+            h00, h10 = 2 * t**3 - 3 * t**2 + 1, t**3 - 2 * t**2 + t
+            h01, h11 = -2 * t**3 + 3 * t**2, t**3 - t**2
             y[k] = h00 * ys[i] + h10 * h * m[i] + h01 * ys[i + 1] + h11 * h * m[i + 1]
-            d00, d10, d01, d11 = 6*t**2 - 6*t, 3*t**2 - 4*t + 1, -6*t**2 + 6*t, 3*t**2 - 2*t
+            d00, d10 = 6 * t**2 - 6 * t, 3 * t**2 - 4 * t + 1
+            d01, d11 = -6 * t**2 + 6 * t, 3 * t**2 - 2 * t
             dy[k] = (d00 * ys[i] + d01 * ys[i + 1]) / h + d10 * m[i] + d11 * m[i + 1]
     return y, dy
 
