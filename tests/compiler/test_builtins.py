@@ -212,3 +212,22 @@ def test_outer_product_and_skew(fmu):
                            rtol=0, atol=1e-12)
         v = np.array([0.3, -1.1, 2.0])
         assert np.allclose(s @ v, np.cross(a, v), rtol=0, atol=1e-12)
+
+
+def test_der_of_an_expression(fmu):
+    """der(x*y) = -x with y = 1 + t: (x y)' = -x, x(0) = 1 gives x = (1 + t)^-2; and
+    der(2*z) = -z: z = exp(-t/2) (rumoca takes der() of variables only: rewritten with an
+    auxiliary variable, source_rewrites)."""
+    res = _run(fmu("DerOfProduct"), ["x", "z"])
+    t = res["time"]
+    assert np.max(np.abs(res["x"] - (1 + t) ** -2)) < 1e-8
+    assert np.max(np.abs(res["z"] - np.exp(-t / 2))) < 1e-8
+
+
+def test_der_of_an_array_expression_is_refused_naming_it(tmp_path):
+    with pytest.raises(BuildError) as err:
+        build_fmu("Builtins.DerOfArray", [BUILTINS], tmp_path, frontend="rumoca",
+                  use_cache=False)
+    msg = str(err.value)
+    assert "der(2*v)" in msg and "Builtins.mo:" in msg and "Builtins.DerOfArray" in msg
+    assert "source-rewrites" not in msg

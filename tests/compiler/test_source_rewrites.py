@@ -3,6 +3,8 @@ and the overlay of a library root. Values of the rewritten calls: test_builtins.
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
@@ -229,3 +231,17 @@ def test_classes_of_every_form_keep_function_algorithms_out_of_the_model_rewrite
            "package P\n  redeclare function extends f\n  algorithm\n    y := 0;\n  end f;\n"
            "end P;\n")
     assert rewrite_model_algorithms(src) == (src, 0)
+
+
+def test_der_of_an_expression_gets_an_auxiliary_variable_and_names_stay_alone():
+    from railcosim.compiler.der_expressions import rewrite_der_expressions
+
+    src = ("model M\n  Real x(start = 1, fixed = true), y;\nequation\n  y = 1 + time;\n"
+           "  der(x*y) = -x;\n  der(a.b[2]) = 0;\n  for i in 1:2 loop\n"
+           "    der(2*v[i]) = 0;\n  end for;\nend M;\n"
+           "function f\n  input Real x;\n  output Real y;\nalgorithm\n  y := x;\nend f;\n")
+    text, n = rewrite_der_expressions(src)
+    assert n == 1 and text.count("\n") == src.count("\n")
+    aux = re.search(r"protected Real (_rcs_der_\w+) ", text).group(1)
+    assert f"equation {aux} = x*y; equation" in text and f"der({aux}) = -x;" in text
+    assert "der(a.b[2]) = 0;" in text and "der(2*v[i]) = 0;" in text

@@ -322,11 +322,14 @@ def export_dae(
 
     def restored(err: BuildError) -> BuildError:
         if overlay.back:
+            own = source_rewrites.rewrite_error(str(err), overlay.back, model_name)
+            if own is not None:
+                return own
             err.args = (source_rewrites.restore_paths(str(err), overlay.back),)
         return err
 
     with _cache_env(cache) as used:
-        # mod/rem/div written out by their definitions (rumoca 0.10.2 loses their equations)
+        # constructs rumoca cannot export written as Modelica it can (source_rewrites.py)
         overlay = source_rewrites.overlay_roots(entry, roots, used)
         entry, roots = overlay.entry, overlay.roots
         try:

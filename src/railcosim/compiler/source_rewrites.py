@@ -8,6 +8,7 @@ export, written as equivalent Modelica it can.
    counts once per element of an array argument (``function_branches``).
 4. Algorithm sections of models made of scalar assignments and if-statements, written as
    the equations of their final values (``model_algorithms``).
+5. ``der(expression)`` in models, through an auxiliary variable (``der_expressions``).
 
 Each rewrite is textual but careful (strings, comments and quoted identifiers skipped;
 anything unusual left for rumoca to report) and keeps every line where it was, so the
@@ -41,6 +42,8 @@ import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .der_expressions import rewrite_der_expressions
+from .errors import BuildError
 from .function_branches import rewrite_call_bindings, rewrite_function_branches
 from .model_algorithms import rewrite_model_algorithms
 
@@ -214,7 +217,7 @@ def _rewriter_id() -> str:
     h = hashlib.sha256()
     here = Path(__file__)
     for mod in (here, here.with_name("function_branches.py"),
-                here.with_name("model_algorithms.py")):
+                here.with_name("model_algorithms.py"), here.with_name("der_expressions.py")):
         h.update(mod.read_bytes())
     return h.hexdigest()[:16]
 
@@ -230,7 +233,7 @@ def rewrite_source(text: str, skip: frozenset[str] = frozenset()) -> tuple[str, 
     rewrite whose result does not parse (where the original did) is dropped."""
     total = 0
     for step in (lambda t: rewrite_quotients(t, skip), rewrite_function_branches,
-                 rewrite_call_bindings, rewrite_model_algorithms):
+                 rewrite_call_bindings, rewrite_model_algorithms, rewrite_der_expressions):
         new, n = step(text)
         if n and (_parses(new) or not _parses(text)):
             text, total = new, total + n
@@ -308,6 +311,33 @@ def _build_overlay(root: Path, files: list[Path], target: Path) -> int:
     except OSError:  # another build made it meanwhile
         shutil.rmtree(tmp, ignore_errors=True)
     return sum(c for _, c in new.values())
+
+
+_PLACE = re.compile(r"([^\s\[\]'\"]+\.mo):(\d+)")
+
+
+def rewrite_error(message: str, back: dict[str, str], model_name: str) -> BuildError | None:
+    """A rumoca error about a line a rewrite wrote, as a refusal of the construct the
+    user wrote (else None): ``der()`` of a non-scalar expression (rumoca reports a
+    dimension mismatch of the auxiliary variable)."""
+    from .errors import UnsupportedModelicaError
+
+    for m in _PLACE.finditer(message):
+        path, line = m.group(1), int(m.group(2))
+        if not any(path.startswith(over) for over in back):
+            continue
+        try:
+            text = Path(path).read_text(encoding="utf-8").splitlines()[line - 1]
+        except (OSError, IndexError):
+            continue
+        aux = re.search(r'protected Real (_rcs_der\w+) "der\((.*?)\) is der', text)
+        if aux:
+            where = restore_paths(f"{path}:{line}", back)
+            return UnsupportedModelicaError(
+                f"{where}: der({aux.group(2)}) of an expression that is not a scalar is not "
+                f"supported by the embedded compiler (model '{model_name}'); write der() of "
+                "each variable (rumoca 0.10.2 takes der() of variables only)")
+    return None
 
 
 def restore_paths(text: str, back: dict[str, str]) -> str:

@@ -203,4 +203,17 @@ package Builtins "Built-in functions, enumerations, der(expr), a table-interpola
     Real o[3, 2] = outerProduct(a, b) "o[i, j] = a[i] b[j]";
     Real s[3, 3] = skew(a) "s*v = cross(a, v)";
   end OuterProductAndSkew;
+  model DerOfProduct "der(x*y) = -x with y = 1 + t: x = (1 + t)^-2; der(2*z) = -z: z = exp(-t/2)"
+    Real y = 1 + time "a time-varying factor";
+    Real x(start = 1, fixed = true) "(1 + t)^-2";
+    Real z(start = 1, fixed = true) "exp(-t/2)";
+  equation
+    der(x*y) = -x;
+    der(2*z) = -z;
+  end DerOfProduct;
+  model DerOfArray "der(2*v) of an array: refused"
+    Real v[2](each start = 1, each fixed = true);
+  equation
+    der(2*v) = -v;
+  end DerOfArray;
 end Builtins;
