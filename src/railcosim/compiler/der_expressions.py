@@ -22,10 +22,8 @@ from __future__ import annotations
 import hashlib
 import re
 
-from .function_branches import _close, _strip_comments, tokens
+from .function_branches import _close, _strip_comments, class_boundary, tokens
 
-_CLASS_WORDS = ("model", "block", "class", "function", "record", "connector", "package",
-                "operator", "type")
 #: der of a (dotted, possibly subscripted) name: rumoca's own case
 _PLAIN = re.compile(r"^\s*[A-Za-z_]\w*(?:\s*\[[^\]]*\])?(?:\s*\.\s*[A-Za-z_]\w*"
                     r"(?:\s*\[[^\]]*\])?)*\s*$")
@@ -51,17 +49,14 @@ def rewrite_der_expressions(text: str) -> tuple[str, int]:
         t = toks[k].text
         prev = toks[k - 1].text if k else ""
         nxt = toks[k + 1].text if k + 1 < len(toks) else ""
-        if t in _CLASS_WORDS and nxt in _CLASS_WORDS:
-            pass
-        elif t in _CLASS_WORDS and prev not in ("end", ".") and re.match(r"[A-Za-z_']", nxt):
-            if (toks[k + 2].text if k + 2 < len(toks) else "") != "=":
-                stack.append(t)
-                section = None
-        elif t == "end" and nxt not in ("if", "for", "while", "when") and (
-                k + 2 < len(toks) and toks[k + 2].text in (";", ".")):
+        boundary = class_boundary(toks, k)
+        if boundary == "end":
             if stack:
                 stack.pop()
             section, loops = None, []
+        elif boundary is not None:
+            stack.append(boundary)
+            section = None
         elif t == "equation":
             start = toks[k - 1].start if prev == "initial" else toks[k].start
             section = ("equation", start)

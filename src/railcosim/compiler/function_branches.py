@@ -79,6 +79,29 @@ def tokens(text: str) -> list[_Tok]:
     return out
 
 
+_CLASS_WORDS = ("model", "block", "class", "function", "record", "connector", "package",
+                "operator", "type")
+
+
+def class_boundary(toks: list[_Tok], k: int) -> str | None:
+    """What token ``k`` does to the nesting of classes: the kind of the class it opens
+    (``model``, ``function``, ...), ``"end"`` where a class ends, else None.
+    ``operator function f`` and ``operator record R`` count by their second word, a class
+    extension ``function extends f`` is a class of its kind, and short definitions
+    (``type X = Real``, ``model A = B(...)``) close at once (None)."""
+    t = toks[k].text
+    prev = toks[k - 1].text if k else ""
+    nxt = toks[k + 1].text if k + 1 < len(toks) else ""
+    if t in _CLASS_WORDS:
+        if nxt in _CLASS_WORDS or prev in ("end", ".") or not re.match(r"[A-Za-z_']", nxt):
+            return None
+        return None if (toks[k + 2].text if k + 2 < len(toks) else "") == "=" else t
+    if t == "end" and nxt not in ("if", "for", "while", "when") and (
+            k + 2 < len(toks) and toks[k + 2].text in (";", ".")):
+        return "end"
+    return None
+
+
 # ----------------------------------------------------------------- statements
 @dataclass
 class _Stmt:

@@ -27,10 +27,16 @@ from __future__ import annotations
 
 import re
 
-from .function_branches import _ASSIGN, _Parser, _Stmt, _strip_comments, _Unparsable, tokens
+from .function_branches import (
+    _ASSIGN,
+    _Parser,
+    _Stmt,
+    _strip_comments,
+    _Unparsable,
+    class_boundary,
+    tokens,
+)
 
-_CLASS_WORDS = ("model", "block", "class", "function", "record", "connector", "package",
-                "operator", "type")
 _STOPS = ("equation", "algorithm", "initial", "public", "protected", "end", "annotation",
           "external")
 _NAME = re.compile(r"^[A-Za-z_]\w*(?:\.[A-Za-z_]\w*)*$")
@@ -171,20 +177,12 @@ def rewrite_model_algorithms(text: str) -> tuple[str, int]:
     while k < len(toks):
         t = toks[k].text
         prev = toks[k - 1].text if k else ""
-        nxt = toks[k + 1].text if k + 1 < len(toks) else ""
-        if t in _CLASS_WORDS and nxt in _CLASS_WORDS:
-            pass  # `operator function f`, `operator record R`: the second word counts
-        elif t in _CLASS_WORDS and prev not in ("end", ".") and re.match(r"[A-Za-z_']", nxt):
-            # (also `function extends f`: a class extension is a class of that kind)
-            # `type X = ...;` and short class definitions close at once
-            nxt2 = toks[k + 2].text if k + 2 < len(toks) else ""
-            if nxt2 != "=":
-                stack.append(t)
-        elif t == "end" and k + 1 < len(toks) and toks[k + 1].text not in (
-                "if", "for", "while", "when") and k + 2 < len(toks) and toks[k + 2].text in (
-                    ";", "."):
+        boundary = class_boundary(toks, k)
+        if boundary == "end":
             if stack:
                 stack.pop()
+        elif boundary is not None:
+            stack.append(boundary)
         elif t == "algorithm" and prev != "initial" and stack and stack[-1] != "function":
             p = _Parser(text, toks, k + 1)
             try:

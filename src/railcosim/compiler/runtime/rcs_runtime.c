@@ -1375,6 +1375,25 @@ static fmi2Status rcs_check_asserts(rcs_inst_t* I)
     return fmi2OK;
 }
 
+/* The event where initial() or terminal() changes (the mode, which holds their
+ * indicators, was just set): relations, then the when-clauses and the Booleans that read
+ * them, then the asserts. An error leaves the instance in error mode. */
+static fmi2Status rcs_phase_event(rcs_inst_t* I)
+{
+#if RCS_NPHASE > 0
+    memcpy(I->swp, I->d.sw, sizeof(double) * RCS_NZ1);
+    if (rcs_sw_fixpoint(I, I->d.time, I->d.v + RCS_OFF_X, I->d.v + RCS_OFF_DX,
+                        I->d.v + RCS_OFF_W, I->d.g, 1, 1) != fmi2OK
+        || rcs_event_iteration(I, I->d.time) != fmi2OK || rcs_check_asserts(I) != fmi2OK) {
+        I->d.mode = RCS_MODE_ERROR;
+        return fmi2Error;
+    }
+#else
+    (void)I;
+#endif
+    return fmi2OK;
+}
+
 RCS_API fmi2Status fmi2ExitInitializationMode(fmi2Component c)
 {
     rcs_inst_t* I = rcs_get(c);
@@ -1386,17 +1405,8 @@ RCS_API fmi2Status fmi2ExitInitializationMode(fmi2Component c)
     }
     if (rcs_check_asserts(I) != fmi2OK) return fmi2Error; /* stays in initialization mode */
     I->d.mode = RCS_MODE_STEP;
-#if RCS_NPHASE > 0
-    /* initial() becomes false: an event at the start time (relations, then the when-
-     * clauses and the Booleans that read it) */
-    memcpy(I->swp, I->d.sw, sizeof(double) * RCS_NZ1);
-    if (rcs_sw_fixpoint(I, I->d.time, I->d.v + RCS_OFF_X, I->d.v + RCS_OFF_DX,
-                        I->d.v + RCS_OFF_W, I->d.g, 1, 1) != fmi2OK
-        || rcs_event_iteration(I, I->d.time) != fmi2OK || rcs_check_asserts(I) != fmi2OK) {
-        I->d.mode = RCS_MODE_ERROR;
-        return fmi2Error;
-    }
-#endif
+    /* initial() becomes false: an event at the start time */
+    if (rcs_phase_event(I) != fmi2OK) return fmi2Error;
     rcs_log(I, fmi2OK, RCS_LOG_ALL, "fmi2ExitInitializationMode: initialized at t=%.17g", I->d.time);
     return fmi2OK;
 }
@@ -1408,19 +1418,11 @@ RCS_API fmi2Status fmi2Terminate(fmi2Component c)
     if (!rcs_mode_ok(I, "fmi2Terminate",
                      RCS_M(RCS_MODE_STEP) | RCS_M(RCS_MODE_ERROR) | RCS_M(RCS_MODE_TERMINATED)))
         return fmi2Error;
-#if RCS_NPHASE > 0
     if (I->d.mode == RCS_MODE_STEP) {
         /* terminal() becomes true: a last event (when terminal() then ...) */
         I->d.mode = RCS_MODE_TERMINATED;
-        memcpy(I->swp, I->d.sw, sizeof(double) * RCS_NZ1);
-        if (rcs_sw_fixpoint(I, I->d.time, I->d.v + RCS_OFF_X, I->d.v + RCS_OFF_DX,
-                            I->d.v + RCS_OFF_W, I->d.g, 1, 1) != fmi2OK
-            || rcs_event_iteration(I, I->d.time) != fmi2OK || rcs_check_asserts(I) != fmi2OK) {
-            I->d.mode = RCS_MODE_ERROR;
-            return fmi2Error;
-        }
+        if (rcs_phase_event(I) != fmi2OK) return fmi2Error;
     }
-#endif
     I->d.mode = RCS_MODE_TERMINATED;
     rcs_log(I, fmi2OK, RCS_LOG_ALL, "fmi2Terminate at t=%.17g (%ld steps, %ld events)", I->d.time,
             I->d.n_steps, I->d.n_events);
