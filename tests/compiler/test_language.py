@@ -285,3 +285,18 @@ def test_a_c1_table_function_and_the_derivative_of_its_value(tmp_path):
     for node in xs[1:-1]:
         _, d = _hermite_reference(xs, ys, np.array([node - 1e-9, node + 1e-9]))
         assert abs(d[1] - d[0]) < 1e-6
+
+
+def test_an_algorithm_rumoca_cannot_export_is_refused_at_its_line(tmp_path):
+    """A for loop in a model's algorithm (not rewritten): the refusal names the file, the
+    line of the section and the class (rumoca's own message names no place)."""
+    src = LANGUAGE / "Language.mo"
+    lines = src.read_text().splitlines()
+    start = next(n for n, t in enumerate(lines, 1) if "model LoopBounds" in t)
+    line = next(n for n, t in enumerate(lines, 1) if n > start and t.strip() == "algorithm")
+    with pytest.raises(UnsupportedModelicaError) as err:
+        build_fmu("Language.LoopBounds", [LANGUAGE], tmp_path, frontend="rumoca",
+                  use_cache=False)
+    msg = str(err.value)
+    assert f"Language.mo:{line}:" in msg and "class 'Language.LoopBounds'" in msg
+    assert "\n" not in msg

@@ -223,6 +223,17 @@ def _diag_error(exc: Exception, model_name: str, sources: list[Path]) -> BuildEr
     placed = _placed_error(first, model_name)
     if placed is not None:
         return placed
+    if "unsupported model algorithm" in first:  # rumoca names no place: the model's own
+        from .locate import locate_model_algorithm
+
+        hit = locate_model_algorithm(list(wa.source_files(sources)), model_name)
+        if hit is not None:
+            what = first.split("unsupported model algorithm in canonical DAE:", 1)[-1].strip()
+            return UnsupportedModelicaError(
+                f"{hit[0]}:{hit[1]}: an algorithm section that rumoca 0.10.2 cannot export "
+                f"({what}; only scalar assignments and if-statements are written as "
+                f"equations) is not supported by the embedded compiler (class "
+                f"'{model_name}', model '{model_name}')")
     errors = [d for d in diags if d.level == "error"] or diags
     if errors:
         d = errors[0]
