@@ -245,3 +245,15 @@ def test_der_of_an_expression_gets_an_auxiliary_variable_and_names_stay_alone():
     aux = re.search(r"protected Real (_rcs_der_\w+) ", text).group(1)
     assert f"equation {aux} = x*y; equation" in text and f"der({aux}) = -x;" in text
     assert "der(a.b[2]) = 0;" in text and "der(2*v[i]) = 0;" in text
+
+
+def test_a_value_set_by_an_earlier_if_statement_is_not_reset_by_the_predication():
+    """The guard reads ``y`` back; y gets a first value (0) only if no statement before
+    assigned it: here an earlier if-statement (without loops) did, so it must stay."""
+    from railcosim.compiler.function_branches import rewrite_function_branches
+
+    src = BRANCHY.replace("algorithm\n  if x > 0 then\n    y := 0;\n",
+                          "algorithm\n  if x > 5 then\n    y := 7;\n  else\n    y := 8;\n"
+                          "  end if;\n  if x > 0 then\n")
+    text, n = rewrite_function_branches(src)
+    assert n == 1 and "y := 0;" not in text

@@ -336,7 +336,7 @@ def rewrite_function_branches(text: str) -> tuple[str, int]:
         em = _Emitter(text, fresh)
         local: list[tuple[int, int, str]] = []
         scalars = _scalar_declarations(text[toks[_name_k].start : toks[alg_k].start])
-        defined: set[str] = set()  # assigned at the top level before the statement
+        defined: set[str] = set()  # assigned (anywhere) by the statements before
         for s in stmts:
             if s.kind == "if" and s.has_loop():
                 em.assigned = set()
@@ -350,10 +350,7 @@ def rewrite_function_branches(text: str) -> tuple[str, int]:
                     local = []
                     break  # an array or a record assigned in a branch: left for rumoca
                 local.append((s.start, s.end, f"{init} {body}" if init else body))
-            m = (_ASSIGN.match(" ".join(_strip_comments(text[s.start : s.end]).split()))
-                 if s.kind == "simple" else None)
-            if m:
-                defined.add(m.group("target").split("[")[0].strip())
+            defined |= _targets(s, text)
         if not local:
             continue
         decl = f"protected Boolean {', '.join(fresh)} \"branch flags (railcosim)\"; "
@@ -364,6 +361,22 @@ def rewrite_function_branches(text: str) -> tuple[str, int]:
     for start, end, new in sorted(edits, reverse=True):
         text = text[:start] + new + text[end:]
     return text, count
+
+
+def _targets(s: _Stmt, text: str) -> set[str]:
+    """The variables statement ``s`` assigns, in any of its branches or loops."""
+    out: set[str] = set()
+    if s.kind == "simple":
+        m = _ASSIGN.match(" ".join(_strip_comments(text[s.start : s.end]).split()))
+        if m:
+            out.add(m.group("target").split("[")[0].strip())
+        else:  # (a, b) := f(x): every name in the parentheses
+            head = text[s.start : s.end].split(":=", 1)[0]
+            out.update(re.findall(r"[A-Za-z_]\w*", head))
+    for body in [b for _, b in s.branches] + [s.orelse or [], s.body]:
+        for sub in body:
+            out |= _targets(sub, text)
+    return out
 
 
 def _scalar_declarations(decls: str) -> dict[str, str]:
