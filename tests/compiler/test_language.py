@@ -300,3 +300,18 @@ def test_an_algorithm_rumoca_cannot_export_is_refused_at_its_line(tmp_path):
     msg = str(err.value)
     assert f"Language.mo:{line}:" in msg and "class 'Language.LoopBounds'" in msg
     assert "\n" not in msg
+
+
+def test_recursive_functions(tmp_path):
+    """A recursion that ends on a parameter (factorial(n) with n = 5: its Integer argument
+    takes the parameter's value, which becomes an FMU constant) builds; one that only the
+    run could end (countdown(time)) is refused naming the function, never an internal
+    RecursionError (MSL Polyphase numberOfSymmetricBaseSystems)."""
+    fmu = build_fmu("Language.Recursion", [LANGUAGE], tmp_path, frontend="rumoca").fmu
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.1, output=["y"])
+    assert np.max(np.abs(res["y"] - 120 * res["time"])) < 1e-12
+    with pytest.raises(UnsupportedModelicaError) as err:
+        build_fmu("Language.EndlessRecursion", [LANGUAGE], tmp_path, frontend="rumoca",
+                  use_cache=False)
+    msg = str(err.value)
+    assert "recursive function 'Language.countdown'" in msg and "Language.mo:" in msg

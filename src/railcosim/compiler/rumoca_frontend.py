@@ -77,6 +77,8 @@ UNSUPPORTED_SECTIONS = {
     "model_event_transactions": "when-equations / reinit",
     "delays": "delay()",
 }
+#: calls of one function inside each other beyond which a recursion is refused
+MAX_RECURSION = 32
 #: external C functions of the MSL table blocks written as expressions (tables.py)
 TABLE_PREFIXES = ("ModelicaStandardTables_CombiTimeTable_", "ModelicaStandardTables_CombiTable1D_")
 RELATION_OPS = {"greater": ">", "greater_equal": ">=", "less": "<", "less_equal": "<="}
@@ -580,6 +582,8 @@ class Converter:
         self.vtypes = st["value_types"]
         self.variables = st["variables"]
         self.var_index = {v["name"]: k for k, v in enumerate(self.variables)}
+        #: function -> how many of its calls are being evaluated (recursion)
+        self.call_depth: dict[int, int] = {}
         #: parameters consumed at build time (subscripts, table settings): FMU constants
         self._folded: set[str] = set()
         self.functions = st["functions"]
@@ -1591,18 +1595,33 @@ class Converter:
             return self._refuse_node(
                 f"call of '{fn['name']}' with {len(args)} of {len(fn['parameters'])} inputs", i
             )
+        depth = self.call_depth.get(fi, 0)
+        if depth:
+            # a recursive call: its branches end the recursion only if their conditions
+            # are known at build time, so Integer arguments take their parameter values
+            args = [self.fold(a) if isinstance(a, ca.SX) and self._integer_input(fn, k)
+                    else a for k, a in enumerate(args)]
+            args = [float(a) if isinstance(a, ca.SX) and a.is_constant() else a
+                    for a in args]
+        if depth >= MAX_RECURSION:
+            return self._refuse_node(
+                f"the recursive function '{fn['name']}' (deeper than {MAX_RECURSION} calls: "
+                "its recursion does not end on values known at build time)", i)
         fctx = _Ctx(
             binders={} if ctx is None else dict(ctx.binders),
             function=fi,
             fparams=args,
             fvalues=[None] * (len(fn["outputs"]) + len(fn["locals"])),
         )
+        self.call_depth[fi] = depth + 1
         try:
             self._statements(fn, fn["statements"], fctx, i)
         except _Undefined:
             return self._refuse_node(
                 f"function '{fn['name']}' reading a variable before assigning it", i
             )
+        finally:
+            self.call_depth[fi] = depth
         return fctx.fvalues[: len(fn["outputs"])]
 
     # MSL table blocks (external C functions of ModelicaStandardTables) ------------
@@ -1776,6 +1795,15 @@ class Converter:
                     if isinstance(e, ca.SX):
                         todo.extend(params[x.name()] for x in ca.symvar(e)
                                     if x.name() in params)
+
+    def _integer_input(self, fn: dict, k: int) -> bool:
+        """Is input ``k`` of function ``fn`` a scalar Integer (or Boolean, enumeration)?"""
+        params = fn.get("parameters", [])
+        if k >= len(params):
+            return False
+        vt = params[k].get("value_type")
+        return (isinstance(vt, int) and not self.dims(vt)
+                and self.scalar_type(vt) in ("integer", "boolean", "enumeration"))
 
     def _lookup_call(self, fn: dict, args: list[Any], i: int) -> Any:
         """A call of a function annotated __RailCoSim_uniformBSpline: an O(1) lookup."""

@@ -331,4 +331,23 @@ package Language "Test models: language constructs, supported or refused"
   equation
     slope = der(y);
   end C1Table;
+  function factorial "n! by recursion"
+    input Integer n "argument";
+    output Integer f "n!";
+  algorithm
+    f := if n <= 1 then 1 else n*factorial(n - 1);
+  end factorial;
+  model Recursion "a recursion that ends on a parameter: y = 5! t"
+    parameter Integer n = 5 "argument";
+    Real y = factorial(n)*time "120 t";
+  end Recursion;
+  function countdown "a recursion on a Real that only the run decides"
+    input Real x "argument";
+    output Real y "0";
+  algorithm
+    y := if x > 0 then countdown(x - 1) else 0;
+  end countdown;
+  model EndlessRecursion "countdown(time): refused"
+    Real y = countdown(time) "0";
+  end EndlessRecursion;
 end Language;
