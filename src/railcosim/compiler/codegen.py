@@ -767,6 +767,8 @@ def write_sources(
     """Write model_data.h, model_casadi.c and <id>.c into ``out``; return the file names."""
     L = gen.layout
     out.mkdir(parents=True, exist_ok=True)
+    #: (relation, 1 = initial() / 2 = terminal()): indicators the runtime holds
+    phases = [(k, r.phase) for k, r in enumerate(gen.relations) if getattr(r, "phase", 0)]
     cg = ca.CodeGenerator("model_casadi.c", {"with_header": False, "with_export": False})
     for f in gen.functions.values():
         cg.add(f)
@@ -821,8 +823,9 @@ def write_sources(
             "rcs_zc_init_edge",
             [str(int(getattr(r, "initial_edge", False))) for r in gen.relations],
         ),
-        f"#define RCS_NPHASE {sum(1 for r in gen.relations if getattr(r, 'phase', 0))}",
-        _c_array("int", "rcs_zc_phase", [str(getattr(r, "phase", 0)) for r in gen.relations]),
+        f"#define RCS_NPHASE {len(phases)}",
+        _c_array("int", "rcs_phase_rel", [str(k) for k, _ in phases]),
+        _c_array("int", "rcs_phase_kind", [str(ph) for _, ph in phases]),
         _c_array("char* const", "rcs_ev_text", [_c_string(r.text) for r in fm.reinits]),
         f"#define RCS_NA {len(fm.asserts)}",
         _c_array("int", "rcs_assert_slot", [str(L.slot_of(a.variable)) for a in fm.asserts]),

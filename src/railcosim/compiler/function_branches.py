@@ -28,6 +28,7 @@ they guard).
 from __future__ import annotations
 
 import re
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 _TOKEN = re.compile(r"\d+(?:\.\d*)?(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?"
@@ -100,6 +101,21 @@ def class_boundary(toks: list[_Tok], k: int) -> str | None:
             k + 2 < len(toks) and toks[k + 2].text in (";", ".")):
         return "end"
     return None
+
+
+def class_scopes(toks: list[_Tok]) -> Iterator[tuple[int, list[str]]]:
+    """(index, kinds of the enclosing classes, innermost last) of every token that is
+    not a class boundary (see :func:`class_boundary`)."""
+    stack: list[str] = []
+    for k in range(len(toks)):
+        boundary = class_boundary(toks, k)
+        if boundary == "end":
+            if stack:
+                stack.pop()
+        elif boundary is not None:
+            stack.append(boundary)
+        else:
+            yield k, stack
 
 
 # ----------------------------------------------------------------- statements

@@ -90,7 +90,7 @@ def class_at(file: Path, line: int) -> str | None:
 def locate_model_algorithm(files: list[Path], class_name: str) -> tuple[Path, int] | None:
     """(file, line) of an ``algorithm`` section of the class ``class_name`` (for rumoca's
     refusals of model algorithms, which name no place); None if it has none there."""
-    from .function_branches import class_boundary, tokens
+    from .function_branches import class_scopes, tokens
 
     for file in files:
         try:
@@ -100,15 +100,9 @@ def locate_model_algorithm(files: list[Path], class_name: str) -> tuple[Path, in
         if "algorithm" not in text:
             continue
         toks = tokens(text)
-        stack: list[str] = []
-        for k, tok in enumerate(toks):
-            boundary = class_boundary(toks, k)
-            if boundary == "end":
-                if stack:
-                    stack.pop()
-            elif boundary is not None:
-                stack.append(boundary)
-            elif tok.text == "algorithm" and stack and stack[-1] != "function":
+        for k, stack in class_scopes(toks):
+            tok = toks[k]
+            if tok.text == "algorithm" and stack and stack[-1] != "function":
                 line = text.count("\n", 0, tok.start) + 1
                 if class_at(file, line) == class_name:
                     return file, line

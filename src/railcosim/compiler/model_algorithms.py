@@ -32,8 +32,9 @@ from .function_branches import (
     _Parser,
     _Stmt,
     _strip_comments,
+    _targets,
     _Unparsable,
-    class_boundary,
+    class_scopes,
     tokens,
 )
 
@@ -151,20 +152,6 @@ def _top_level_once(stmts: list[_Stmt], text: str) -> frozenset[str]:
     return frozenset(v for v, n in counts.items() if n == 1)
 
 
-def _assigned(stmts: list[_Stmt], text: str) -> set[str]:
-    out: set[str] = set()
-    for s in stmts:
-        if s.kind == "simple":
-            m = _ASSIGN.match(" ".join(_strip_comments(text[s.start : s.end]).split()))
-            if m:
-                out.add(m.group("target").strip())
-        for _, body in s.branches:
-            out |= _assigned(body, text)
-        out |= _assigned(s.orelse or [], text)
-        out |= _assigned(s.body, text)
-    return out
-
-
 def rewrite_model_algorithms(text: str) -> tuple[str, int]:
     """``text`` with the algorithm sections of its models that consist of scalar
     assignments and if-statements written as equations; and how many were rewritten."""
@@ -172,18 +159,13 @@ def rewrite_model_algorithms(text: str) -> tuple[str, int]:
         return text, 0
     toks = tokens(text)
     edits: list[tuple[int, int, str]] = []
-    stack: list[str] = []  # kinds of the enclosing classes
-    k = 0
-    while k < len(toks):
-        t = toks[k].text
+    resume = 0  # the tokens of a rewritten section are not looked at again
+    for k, stack in class_scopes(toks):
+        if k < resume:
+            continue
         prev = toks[k - 1].text if k else ""
-        boundary = class_boundary(toks, k)
-        if boundary == "end":
-            if stack:
-                stack.pop()
-        elif boundary is not None:
-            stack.append(boundary)
-        elif t == "algorithm" and prev != "initial" and stack and stack[-1] != "function":
+        if toks[k].text == "algorithm" and prev != "initial" and stack and (
+                stack[-1] != "function"):
             p = _Parser(text, toks, k + 1)
             try:
                 stmts = p.block(_STOPS)
@@ -191,17 +173,14 @@ def rewrite_model_algorithms(text: str) -> tuple[str, int]:
                     raise _Abort
                 env: dict[str, str] = {}
                 finals: dict[str, str] = {}
-                _execute(stmts, text, env, _assigned(stmts, text), finals,
-                         _top_level_once(stmts, text))
+                later = set().union(*(_targets(s, text) for s in stmts))
+                _execute(stmts, text, env, later, finals, _top_level_once(stmts, text))
             except (_Unparsable, _Abort):
-                k += 1
                 continue
             start, end = toks[k].start, stmts[-1].end
             eqs = " ".join(f"{v} = {finals.get(v, val)};" for v, val in env.items())
             edits.append((start, end, f"equation {eqs}" + "\n" * text[start:end].count("\n")))
-            k = p.pos
-            continue
-        k += 1
+            resume = p.pos
     for start, end, new in sorted(edits, reverse=True):
         text = text[:start] + new + text[end:]
     return text, len(edits)

@@ -31,6 +31,7 @@ import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -1721,15 +1722,18 @@ class Converter:
             raise self.refuse(f"'{var['name']}' without a value known at build time",
                               self.where_node(i))
         val = ca.SX(self.ev(node))
-        params = {self.sym[k].name(): k for k, v in enumerate(self.variables)
-                  if v["role"] in ("parameter", "constant") and isinstance(self.sym[k], ca.SX)
-                  and v["attributes"].get("binding") is not None}
+        params = self._parameter_elements
         for _ in range(20):
-            syms = [x for x in ca.symvar(val) if x.name() in params]
+            syms = [x for x in ca.symvar(val) if x.name() in params
+                    and self.variables[params[x.name()][0]]["attributes"].get("binding")
+                    is not None]
             if not syms:
                 break
-            vals = [ca.SX(self.ev(self.variables[params[x.name()]]["attributes"]["binding"]))
-                    for x in syms]
+            vals = []
+            for x in syms:
+                k, e = params[x.name()]
+                binding = self.ev(self.variables[k]["attributes"]["binding"])
+                vals.append(ca.SX(self._elements(binding)[e]))
             val = ca.substitute(val, ca.vertcat(*syms), ca.vertcat(*vals))
             self._mark_folded(syms)
         if not val.is_constant():
@@ -1737,6 +1741,13 @@ class Converter:
                               self.where_node(i))
         self._mark_folded([self.sym[vi]])
         return float(val)
+
+    @cached_property
+    def _parameter_elements(self) -> dict[str, tuple[int, int]]:
+        """Symbol name -> (variable, element) of every parameter and constant element."""
+        return {e.name(): (k, n) for k, v in enumerate(self.variables)
+                if v["role"] in ("parameter", "constant") and self.sym[k] is not None
+                for n, e in enumerate(self._elements(self.sym[k]))}
 
     def _mark_folded(self, syms: list[Any]) -> None:
         """Parameters consumed at build time: constants of the FMU, not tunable."""
@@ -1776,9 +1787,7 @@ class Converter:
     def _mark_consumed(self, vi: int) -> None:
         """Parameter ``vi`` and every parameter its binding reads (transitively) were
         consumed at build time: constants of the FMU (setting them would change nothing)."""
-        params = {e.name(): k for k, v in enumerate(self.variables)
-                  if v["role"] in ("parameter", "constant") and self.sym[k] is not None
-                  for e in self._elements(self.sym[k])}
+        params = self._parameter_elements
         seen: set[int] = set()
         todo = [vi]
         while todo:
@@ -1793,7 +1802,7 @@ class Converter:
             with contextlib.suppress(UnsupportedModelicaError):
                 for e in self._elements(self.ev(node)):
                     if isinstance(e, ca.SX):
-                        todo.extend(params[x.name()] for x in ca.symvar(e)
+                        todo.extend(params[x.name()][0] for x in ca.symvar(e)
                                     if x.name() in params)
 
     def _integer_input(self, fn: dict, k: int) -> bool:

@@ -423,11 +423,11 @@ static int rcs_eval(rcs_inst_t* I, double t, const double* x, double* dx, double
     /* initial() and terminal(): indicators that no integration step can cross, held by the
      * mode; their switches flip in the events that end the initialization
      * (fmi2ExitInitializationMode) and the run (fmi2Terminate) */
-    for (i = 0; i < RCS_NZ; i++) {
-        if (rcs_zc_phase[i] == 1)
-            g[i] = (d->mode == RCS_MODE_INSTANTIATED || d->mode == RCS_MODE_INIT) ? 1.0 : -1.0;
-        else if (rcs_zc_phase[i] == 2)
-            g[i] = d->mode == RCS_MODE_TERMINATED ? 1.0 : -1.0;
+    for (i = 0; i < RCS_NPHASE; i++) {
+        int on = rcs_phase_kind[i] == 1
+                     ? (d->mode == RCS_MODE_INSTANTIATED || d->mode == RCS_MODE_INIT)
+                     : d->mode == RCS_MODE_TERMINATED;
+        g[rcs_phase_rel[i]] = on ? 1.0 : -1.0;
     }
 #endif
     if (strict && !rcs_all_finite(dx, RCS_NX, w, RCS_NW, g, RCS_NZ)) {
